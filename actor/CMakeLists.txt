@@ -1,0 +1,1 @@
+# actor: filled in by its issue

@@ -1,0 +1,17 @@
+# common/: what two or more processes share. One library per part, so each
+# can be built and tested alone; mact::common bundles them.
+add_library(mact_util
+  util/config_error.cpp
+  util/yaml_fields.cpp
+)
+add_library(mact::util ALIAS mact_util)
+target_include_directories(mact_util PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mact_util PUBLIC yaml-cpp spdlog::spdlog PRIVATE mact_warnings)
+
+add_subdirectory(sim)
+add_subdirectory(nn)
+add_subdirectory(dds)
+
+add_library(mact_common INTERFACE)
+add_library(mact::common ALIAS mact_common)
+target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds)

@@ -1,0 +1,1 @@
+# owned by the dds part; see common/dds/

@@ -1,0 +1,1 @@
+# owned by the nn part; see common/nn/

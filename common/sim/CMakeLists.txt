@@ -1,0 +1,1 @@
+# owned by the sim part; see common/sim/

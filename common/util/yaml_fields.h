@@ -1,0 +1,55 @@
+#pragma once
+/// Strict reading of YAML mappings into config structs: every key must be
+/// known, every value must parse; errors name the file, the field and the value.
+
+#include <yaml-cpp/yaml.h>
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/util/config_error.h"
+
+namespace mact::common {
+
+/// Loads a YAML file; throws ConfigError naming the file on I/O or parse errors.
+YAML::Node load_yaml_file(const std::string& path);
+
+/// Reads the fields of one YAML mapping. Missing keys keep the struct's
+/// default; finish() throws on keys that were never read (typos, unknown keys).
+class FieldReader {
+ public:
+  /// `context` names where the mapping lives, e.g. "scenario.yaml:arena".
+  FieldReader(const YAML::Node& node, std::string context);
+
+  template <typename T>
+  void read(const std::string& key, T& value) {
+    used_.insert(key);
+    if (!node_ || !node_[key]) return;
+    try {
+      value = node_[key].template as<T>();
+    } catch (const YAML::Exception&) {
+      throw ConfigError(context_ + "." + key + " = '" + scalar_text(key) +
+                        "': cannot be read as the expected type");
+    }
+  }
+
+  /// True when the key is present.
+  bool has(const std::string& key) const;
+  /// The sub-mapping at `key` (possibly null), marked as used.
+  FieldReader child(const std::string& key);
+  /// The raw node at `key`, marked as used.
+  YAML::Node raw(const std::string& key);
+  /// Throws ConfigError listing unknown keys.
+  void finish() const;
+  const std::string& context() const { return context_; }
+
+ private:
+  std::string scalar_text(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string context_;
+  std::set<std::string> used_;
+};
+
+}  // namespace mact::common

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The test command: installs dependencies, builds with warnings as errors and
+# runs the default test set (unit, integration, short learning tests).
+# Long learning runs and benchmarks are not part of it (see docs/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash deploy/setup.sh
+bash deploy/build.sh -DMACT_WERROR=ON
+# Stale shared-memory segments from killed runs would confuse DDS tests.
+fastdds shm clean > /dev/null 2>&1 || true
+cd "${MACT_BUILD_DIR:-build}"
+ctest --output-on-failure -L 'unit|integration|learning' -j 2

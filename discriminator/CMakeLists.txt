@@ -1,0 +1,1 @@
+# discriminator: filled in by its issue
