@@ -4,11 +4,11 @@
 /// sample, allocated once and reused (resize() keeps capacity when the size
 /// does not change).
 
-#include <Eigen/Core>
+#include "common/nn/matrix.h"
 
 namespace mact::learner {
 
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using common::RowMatrix;
 
 struct TransitionBatch {
   RowMatrix obs;            ///< batch x obs_dim
