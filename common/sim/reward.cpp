@@ -1,0 +1,41 @@
+#include "common/sim/reward.h"
+
+#include <cmath>
+
+namespace mact::common {
+
+double compute_reward(const RewardConfig& reward, double arrival_radius, const RewardInput& step) {
+  double r = reward.w_goal * (step.previous_goal_distance - step.goal_distance);
+  if (step.goal_distance < arrival_radius) r += reward.r_arrival;
+  r += reward.c_collision * step.collisions;
+  return r;
+}
+
+int count_collisions(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
+                     int self_index) {
+  const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
+  const int num_agents = static_cast<int>(agent_positions.size());
+  int collisions = 0;
+  const double agent_d2 = config.danger.agent_distance * config.danger.agent_distance;
+  for (int j = 0; j < num_agents; ++j) {
+    if (j == self_index) continue;
+    const double dx = agent_positions[static_cast<std::size_t>(j)].x - position.x;
+    const double dy = agent_positions[static_cast<std::size_t>(j)].y - position.y;
+    if (dx * dx + dy * dy < agent_d2) ++collisions;
+  }
+  const double obstacle_d2 = config.danger.obstacle_distance * config.danger.obstacle_distance;
+  for (const Obstacle& o : config.arena.obstacles) {
+    const double dx = o.x - position.x;
+    const double dy = o.y - position.y;
+    if (dx * dx + dy * dy < obstacle_d2) ++collisions;
+  }
+  const double touch = config.agents.radius + config.danger.wall_contact_margin;
+  const double h = config.arena.half_size;
+  if (h - position.x <= touch) ++collisions;
+  if (h + position.x <= touch) ++collisions;
+  if (h - position.y <= touch) ++collisions;
+  if (h + position.y <= touch) ++collisions;
+  return collisions;
+}
+
+}  // namespace mact::common

@@ -1,0 +1,152 @@
+#pragma once
+/// The scenario definition: every number the paper fixes (arena, robots,
+/// thresholds, reward weights) as a documented default with units. One source
+/// of truth: the simulator, reward, observation spec, baselines and gateway all
+/// read these fields. Validated once (validate()) when an Arena is built.
+
+#include <string>
+#include <vector>
+
+#include "common/sim/types.h"
+#include "common/util/yaml_fields.h"
+
+namespace mact::common {
+
+/// What happens to an agent that reaches its goal (distance < arrival_radius).
+enum class ArrivalMode {
+  /// The agent stops and stays as a static obstacle; its episode ends at the
+  /// arrival step (terminal iff EpisodeConfig::arrival_terminal). Evaluation
+  /// and real robots use this.
+  kStop,
+  /// The agent keeps acting; eq. 5 pays r_arrival on every step it ends inside
+  /// the radius; its transitions are never terminal.
+  kContinue,
+};
+
+/// "stop" / "continue".
+const char* to_string(ArrivalMode mode);
+/// Parses "stop" / "continue"; throws ConfigError naming `field` otherwise.
+ArrivalMode parse_arrival_mode(const std::string& text, const std::string& field);
+
+/// The default crossing layout: one cylinder at the centre and four in a
+/// pinwheel around it, all 0.10 m radius, clear of the 0.85 m start circle.
+std::vector<Obstacle> default_obstacle_layout();
+
+struct ArenaConfig {
+  /// Half the side of the square arena, metres: walls at x, y = +-half_size.
+  double half_size = 1.0;
+  /// Static cylinders (centre and radius in metres).
+  std::vector<Obstacle> obstacles = default_obstacle_layout();
+};
+
+struct AgentConfig {
+  /// Number of robots N (the paper uses 5 or 10), in [1, 64].
+  int num_agents = 10;
+  /// Robot body radius, metres (E-puck2: diameter 0.08 m).
+  double radius = 0.04;
+  /// Wheel speed at action +-1, metres per second.
+  double v_max = 0.14;
+  /// Wheel radius, metres (converts wheel speed to wheel angular speed on robots).
+  double wheel_radius = 0.0205;
+  /// Distance between the wheels, metres: omega = (v_right - v_left) / axle_length.
+  double axle_length = 0.052;
+};
+
+struct StartConfig {
+  /// Radius of the circle the starts lie on, metres; goals are antipodal.
+  double circle_radius = 0.85;
+  /// Jitter on (training) or off (evaluation: the symmetric circle crossing).
+  bool jitter = true;
+  /// Per-agent uniform angular jitter of start and goal (independently), radians.
+  double angle_jitter = 0.1;
+  /// Per-agent uniform radial jitter of start and goal (independently), metres.
+  double radius_jitter = 0.05;
+  /// Uniform jitter of the initial heading around the goal direction, radians
+  /// (pi = any heading). Without jitter every agent starts facing its goal.
+  double heading_jitter = 3.14159265358979323846;
+};
+
+struct EpisodeConfig {
+  /// Control step, seconds (one action, one physics step).
+  double dt = 0.032;
+  /// Step limit; reaching it is a truncation, not a terminal.
+  int max_steps = 1000;
+  /// Goal reached when the centre is closer than this, metres.
+  double arrival_radius = 0.03;
+  ArrivalMode arrival_mode = ArrivalMode::kStop;
+  /// Stop mode only: the arrival step's transition is terminal (else it is the
+  /// agent's last transition, not terminal, i.e. a truncation).
+  bool arrival_terminal = true;
+};
+
+struct DangerConfig {
+  /// Danger when the centre distance to another agent is below this, metres.
+  double agent_distance = 0.08;
+  /// Danger when the centre distance to an obstacle centre is below this,
+  /// metres (R_agent + R_col = 0.04 + 0.11).
+  double obstacle_distance = 0.15;
+  /// "Touching a wall": the gap between the body and a wall is at most this,
+  /// metres (Box2D keeps resting contacts a fraction of a millimetre apart).
+  double wall_contact_margin = 0.002;
+};
+
+/// Eq. 5: r = w_goal*(|p_{t-1}-g| - |p_t-g|) + r_arrival + c_collision * collisions.
+struct RewardConfig {
+  /// Weight of the progress term, per metre of progress.
+  double w_goal = 100.0;
+  /// Paid on a step that ends within arrival_radius of the goal.
+  double r_arrival = 0.05;
+  /// Added per collision (agent, obstacle or wall in danger range) on a step; <= 0.
+  double c_collision = -0.35;
+};
+
+struct ObservationConfig {
+  /// Neighbours and obstacles farther than this (centre distance) are not observed, metres.
+  double perception_range = 0.4;
+  /// K nearest neighbours observed, in [0, 32].
+  int max_neighbours = 6;
+  /// M nearest obstacles observed, in [0, 32].
+  int max_obstacles = 3;
+  /// The goal vector is divided by this, metres.
+  double goal_scale = 1.0;
+  /// The goal distance feature is min(d, goal_distance_clip) / goal_scale, metres.
+  double goal_distance_clip = 2.0;
+  /// The near-goal feature is min(d, near_goal_radius) / near_goal_radius, metres.
+  double near_goal_radius = 0.2;
+};
+
+struct PhysicsConfig {
+  /// Box2D velocity constraint iterations per step, in [1, 50].
+  int velocity_iterations = 6;
+  /// Box2D position constraint iterations per step, in [1, 50].
+  int position_iterations = 2;
+};
+
+struct ScenarioConfig {
+  ArenaConfig arena;
+  AgentConfig agents;
+  StartConfig starts;
+  EpisodeConfig episode;
+  DangerConfig danger;
+  RewardConfig reward;
+  ObservationConfig observation;
+  PhysicsConfig physics;
+
+  /// Largest yaw rate, radians per second: 2 v_max / axle_length.
+  double omega_max() const { return 2.0 * agents.v_max / agents.axle_length; }
+  /// Steps needed to cover `distance` metres at v_max: ceil(distance / (v_max dt)).
+  int min_steps_for(double distance) const;
+
+  /// Throws ConfigError naming the field and the value on the first field that
+  /// is not finite and in range, including geometric consistency (N fits on the
+  /// start circle, obstacles clear of it, starts inside the walls).
+  void validate() const;
+};
+
+/// Reads a scenario YAML strictly: missing keys keep defaults, unknown keys
+/// and unreadable values throw ConfigError naming the file and field. Validates.
+ScenarioConfig load_scenario_config(const std::string& path);
+/// Same, from an already parsed node; `context` names the source in messages.
+ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::string& context);
+
+}  // namespace mact::common
