@@ -1,1 +1,16 @@
-# owned by the nn part; see common/nn/
+# common/nn: MLPs on Eigen (flat parameters), Adam, Polyak averaging, network
+# files, and the SAC Gaussian policy used by learner, actors and gateway.
+add_library(mact_nn
+  mlp.cpp
+  optimizer.cpp
+  serialization.cpp
+  gaussian_policy.cpp
+)
+add_library(mact::nn ALIAS mact_nn)
+target_include_directories(mact_nn PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mact_nn PUBLIC Eigen3::Eigen mact::util PRIVATE mact_warnings)
+# GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 GEMM kernels
+# (the *_undefined_ps() intrinsics); a known GCC issue, not our code.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(mact_nn PRIVATE -Wno-maybe-uninitialized)
+endif()
