@@ -9,8 +9,10 @@ add_library(mact_nn
 add_library(mact::nn ALIAS mact_nn)
 target_include_directories(mact_nn PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mact_nn PUBLIC Eigen3::Eigen mact::util PRIVATE mact_warnings)
-# GCC 12 reports false -Wmaybe-uninitialized inside Eigen's AVX-512 GEMM kernels
-# (the *_undefined_ps() intrinsics); a known GCC issue, not our code.
+# GCC 12 with -march=native on AVX-512 hosts reports false -Wmaybe-uninitialized
+# inside Eigen's packet code (GEMM kernels, exp/tanh: the *_undefined_ps()
+# intrinsics), in every translation unit that instantiates them. PUBLIC, so
+# every user of mact::nn (i.e. of Eigen maths) builds with -Werror.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(mact_nn PRIVATE -Wno-maybe-uninitialized)
+  target_compile_options(mact_nn PUBLIC -Wno-maybe-uninitialized)
 endif()
