@@ -63,9 +63,10 @@ struct Arena::Impl {
     world = std::make_unique<b2World>(b2Vec2(0.0F, 0.0F));
     // Velocities are set every step; sleeping would only add state.
     world->SetAllowSleeping(false);
-    // A robot moves at most v_max*dt (4.5 mm) per step, far below its radius:
-    // no tunnelling, so the time-of-impact pass is not needed.
-    world->SetContinuousPhysics(false);
+    // Continuous collision (dynamic vs static) stops a robot at first contact
+    // with a wall or cylinder; without it a robot driving in at v_max sinks up
+    // to v_max*dt = 4.5 mm into it before the contact is found.
+    world->SetContinuousPhysics(true);
 
     const double h = config.arena.half_size;
     b2BodyDef static_def;

@@ -1,0 +1,181 @@
+#include "common/sim/observation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+namespace mact::common {
+namespace {
+
+struct Scene {
+  ScenarioConfig config;
+  ObservationSpec spec = make_observation_spec(config);
+  std::vector<NeighbourState> agents;
+  std::vector<Obstacle> obstacles;
+  std::vector<float> out = std::vector<float>(static_cast<std::size_t>(spec.dim()), -7.0F);
+
+  void build(const AgentKinematics& self, Vec2 goal) {
+    ObservationInput input;
+    input.self = self;
+    input.goal = goal;
+    input.agents = agents;
+    input.obstacles = obstacles;
+    input.arena_half_size = 1.0;
+    build_observation(spec, input, out.data());
+  }
+  float neighbour(int slot, int feature) const {
+    return out[static_cast<std::size_t>(spec.neighbour_offset() + 5 * slot + feature)];
+  }
+  float obstacle(int slot, int feature) const {
+    return out[static_cast<std::size_t>(spec.obstacle_offset() + 3 * slot + feature)];
+  }
+};
+
+NeighbourState agent_at(double x, double y, double vx = 0.0, double vy = 0.0) {
+  NeighbourState n;
+  n.kinematics.x = x;
+  n.kinematics.y = y;
+  n.kinematics.vx = vx;
+  n.kinematics.vy = vy;
+  return n;
+}
+
+TEST(ObservationTest, DefaultDimAndLayout) {
+  const ObservationSpec spec = make_observation_spec(ScenarioConfig{});
+  EXPECT_EQ(spec.dim(), 6 + 6 + 5 * 6 + 3 * 3 + 4);
+  EXPECT_EQ(spec.neighbour_offset(), 12);
+  EXPECT_EQ(spec.obstacle_offset(), 42);
+  EXPECT_EQ(spec.wall_offset(), 51);
+}
+
+TEST(ObservationTest, NeighbourAt039IsSeenAt041IsNot) {
+  Scene scene;
+  scene.agents = {agent_at(0.39, 0.0)};
+  scene.build({}, {0.5, 0.0});
+  EXPECT_EQ(scene.neighbour(0, 4), 1.0F);
+  EXPECT_NEAR(scene.neighbour(0, 0), 0.39 / 0.4, 1e-6);
+  EXPECT_NEAR(scene.neighbour(0, 1), 0.0, 1e-6);
+  scene.agents = {agent_at(0.0, -0.41)};
+  scene.build({}, {0.5, 0.0});
+  for (int f = 0; f < 5; ++f) EXPECT_EQ(scene.neighbour(0, f), 0.0F) << f;
+}
+
+TEST(ObservationTest, ObstacleAt039IsSeenAt041IsNot) {
+  Scene scene;
+  scene.obstacles = {{0.0, 0.39, 0.1}};
+  scene.build({}, {0.5, 0.0});
+  EXPECT_EQ(scene.obstacle(0, 2), 1.0F);
+  EXPECT_NEAR(scene.obstacle(0, 1), 0.39 / 0.4, 1e-6);
+  scene.obstacles = {{-0.41, 0.0, 0.1}};
+  scene.build({}, {0.5, 0.0});
+  for (int f = 0; f < 3; ++f) EXPECT_EQ(scene.obstacle(0, f), 0.0F) << f;
+}
+
+TEST(ObservationTest, RobotFrameAndNearestFirst) {
+  Scene scene;
+  // Robot at (0.1, 0.2) facing +y: world +y is robot +x, world +x is robot -y.
+  AgentKinematics self;
+  self.x = 0.1;
+  self.y = 0.2;
+  self.heading = std::numbers::pi / 2;
+  self.v = 0.07;
+  self.omega = -1.0;
+  self.vx = 0.0;
+  self.vy = 0.07;
+  scene.agents = {agent_at(0.1 + 0.3, 0.2), agent_at(0.1, 0.2 + 0.1, 0.0, -0.07)};
+  scene.build(self, {0.1, 0.7});
+  const ObservationSpec& spec = scene.spec;
+  // Goal straight ahead 0.5 m.
+  EXPECT_NEAR(scene.out[0], 0.5, 1e-6);
+  EXPECT_NEAR(scene.out[1], 0.0, 1e-6);
+  EXPECT_NEAR(scene.out[2], 0.5, 1e-6);
+  EXPECT_NEAR(scene.out[3], 1.0, 1e-6);
+  EXPECT_NEAR(scene.out[4], 0.0, 1e-6);
+  EXPECT_NEAR(scene.out[5], 1.0, 1e-6);
+  // Self.
+  EXPECT_NEAR(scene.out[6], 0.1, 1e-6);
+  EXPECT_NEAR(scene.out[7], 0.2, 1e-6);
+  EXPECT_NEAR(scene.out[8], 0.0, 1e-6);
+  EXPECT_NEAR(scene.out[9], 1.0, 1e-6);
+  EXPECT_NEAR(scene.out[10], 0.5, 1e-6);
+  EXPECT_NEAR(scene.out[11], -1.0 / spec.turn_rate_scale, 1e-6);
+  // Nearest neighbour first: the one 0.1 m ahead, closing at 0.14 m/s.
+  EXPECT_NEAR(scene.neighbour(0, 0), 0.25, 1e-6);
+  EXPECT_NEAR(scene.neighbour(0, 1), 0.0, 1e-6);
+  EXPECT_NEAR(scene.neighbour(0, 2), -0.5, 1e-6);
+  EXPECT_NEAR(scene.neighbour(0, 3), 0.0, 1e-6);
+  // Second: 0.3 m to world +x = robot right (-y).
+  EXPECT_NEAR(scene.neighbour(1, 0), 0.0, 1e-6);
+  EXPECT_NEAR(scene.neighbour(1, 1), -0.75, 1e-6);
+  // Relative velocity (0, -0.07) world = (-0.07, 0) robot frame.
+  EXPECT_NEAR(scene.neighbour(1, 2), -0.25, 1e-6);
+  EXPECT_NEAR(scene.neighbour(1, 3), 0.0, 1e-6);
+  EXPECT_EQ(scene.neighbour(2, 4), 0.0F);
+  // Walls: +x at 0.9 -> clipped 1; -x at 1.1 -> 1; +y at 0.8 -> 1; -y 1.2 -> 1.
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(scene.out[static_cast<std::size_t>(spec.wall_offset() + k)], 1.0, 1e-6);
+  }
+}
+
+TEST(ObservationTest, GoalDirectionStaysUnitNearTheGoalAndWallsClip) {
+  Scene scene;
+  AgentKinematics self;
+  self.x = 0.9;
+  self.y = -0.75;
+  scene.build(self, {0.9, -0.751});  // 1 mm to the robot's right
+  EXPECT_NEAR(scene.out[3], 0.0, 1e-5);
+  EXPECT_NEAR(scene.out[4], -1.0, 1e-5);
+  EXPECT_NEAR(scene.out[5], 0.001 / 0.2, 1e-6);
+  const int w = scene.spec.wall_offset();
+  EXPECT_NEAR(scene.out[static_cast<std::size_t>(w + 0)], 0.1 / 0.4, 1e-6);
+  EXPECT_NEAR(scene.out[static_cast<std::size_t>(w + 1)], 1.0, 1e-6);
+  EXPECT_NEAR(scene.out[static_cast<std::size_t>(w + 2)], 1.0, 1e-6);
+  EXPECT_NEAR(scene.out[static_cast<std::size_t>(w + 3)], 0.25 / 0.4, 1e-6);
+}
+
+TEST(ObservationTest, KeepsOnlyKNearestAndSkipsSelf) {
+  Scene scene;
+  for (int j = 0; j < 9; ++j) scene.agents.push_back(agent_at(0.03 * (9 - j), 0.0));
+  ObservationInput input;
+  input.agents = scene.agents;
+  input.self = scene.agents[8].kinematics;  // at (0.03, 0)
+  input.self_index = 8;
+  input.goal = {0.5, 0.0};
+  build_observation(scene.spec, input, scene.out.data());
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(scene.neighbour(k, 4), 1.0F);
+    EXPECT_NEAR(scene.neighbour(k, 0), 0.03 * (k + 1) / 0.4, 1e-6) << k;
+  }
+}
+
+TEST(ObservationTest, EveryFieldChangesTheHash) {
+  const ObservationSpec base = make_observation_spec(ScenarioConfig{});
+  const std::vector<std::function<void(ObservationSpec&)>> changes = {
+      [](ObservationSpec& s) { s.version += 1; },
+      [](ObservationSpec& s) { s.max_neighbours += 1; },
+      [](ObservationSpec& s) { s.max_obstacles += 1; },
+      [](ObservationSpec& s) { s.perception_range += 0.01; },
+      [](ObservationSpec& s) { s.goal_scale *= 2.0; },
+      [](ObservationSpec& s) { s.goal_distance_clip += 0.5; },
+      [](ObservationSpec& s) { s.near_goal_radius += 0.05; },
+      [](ObservationSpec& s) { s.position_scale *= 1.5; },
+      [](ObservationSpec& s) { s.speed_scale *= 1.5; },
+      [](ObservationSpec& s) { s.turn_rate_scale *= 1.5; },
+      [](ObservationSpec& s) { s.relative_speed_scale *= 1.5; },
+  };
+  EXPECT_EQ(base.hash(), make_observation_spec(ScenarioConfig{}).hash());
+  for (std::size_t k = 0; k < changes.size(); ++k) {
+    ObservationSpec changed = base;
+    changes[k](changed);
+    EXPECT_NE(changed.hash(), base.hash()) << "field change " << k;
+  }
+  ScenarioConfig other;
+  other.observation.max_neighbours = 4;
+  EXPECT_NE(make_observation_spec(other).hash(), base.hash());
+}
+
+}  // namespace
+}  // namespace mact::common
