@@ -1,1 +1,11 @@
-# owned by the dds part; see common/dds/
+# common/dds: Fast DDS helpers (profiles, participant, typed endpoints, topic
+# names). Does not depend on the generated IDL code: the typed Writer/Reader in
+# endpoint.h are templates over a generated PubSubType.
+add_library(mact_dds
+  participant.cpp
+  profiles.cpp
+  topics.cpp
+)
+add_library(mact::dds ALIAS mact_dds)
+target_include_directories(mact_dds PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mact_dds PUBLIC fastrtps fastcdr mact::util PRIVATE mact_warnings)
