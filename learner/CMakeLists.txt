@@ -4,6 +4,8 @@ add_library(mact_learner
   # SAC update
   sac.cpp
   # continuous-transition buffer + mixup
+  continuous_buffer.cpp
+  mixup.cpp
 )
 add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})

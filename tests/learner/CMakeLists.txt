@@ -1,1 +1,6 @@
 # tests for learner
+# continuous-transition buffer + mixup
+mact_add_test(NAME learner_continuous_buffer_test SOURCES continuous_buffer_test.cpp
+  LIBS mact::learner LABEL unit TIMEOUT 120)
+mact_add_test(NAME learner_mixup_test SOURCES mixup_test.cpp
+  LIBS mact::learner LABEL unit TIMEOUT 120)

@@ -1,0 +1,67 @@
+#include "learner/mixup.h"
+
+#include <cmath>
+
+#include "common/check.h"
+#include "common/util/config_error.h"
+
+namespace mact::learner {
+
+void MixupConfig::validate() const {
+  common::require(std::isfinite(initial_beta) && initial_beta > 0.0f && initial_beta <= 1.0f,
+                  "mixup", "initial_beta", initial_beta, "finite and in (0, 1]");
+}
+
+SymmetricBetaSampler::SymmetricBetaSampler(float beta) : beta_(beta), gamma_(beta, 1.0) {
+  MACT_CHECK(std::isfinite(beta) && beta > 0.0f) << "beta = " << beta;
+}
+
+float SymmetricBetaSampler::operator()(common::Rng& rng) {
+  const double x = gamma_(rng);
+  const double y = gamma_(rng);
+  const double sum = x + y;
+  if (!(sum > 0.0) || !std::isfinite(sum)) {
+    return (rng() & 1U) != 0 ? 1.0f : 0.0f;
+  }
+  return static_cast<float>(x / sum);
+}
+
+void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
+         TransitionBatch& out, Eigen::VectorXf* eps_out) {
+  MACT_CHECK(&out != &t && &out != &t1) << "mix() output must not alias its inputs";
+  MACT_CHECK(t.obs.rows() == t1.obs.rows() && t.obs.cols() == t1.obs.cols() &&
+             t.action.cols() == t1.action.cols() && t.next_obs.cols() == t1.next_obs.cols() &&
+             t.reward.size() == t1.reward.size() && t.terminal.size() == t1.terminal.size())
+      << "mix() of batches with different shapes";
+  const int n = t.size();
+  const auto obs_dim = static_cast<int>(t.obs.cols());
+  const auto act_dim = static_cast<int>(t.action.cols());
+  out.resize(n, obs_dim, act_dim);
+  if (eps_out != nullptr) eps_out->resize(n);
+
+  if (!(beta > 0.0f)) {
+    out.obs = t.obs;
+    out.action = t.action;
+    out.reward = t.reward;
+    out.next_obs = t.next_obs;
+    out.terminal = t.terminal;
+    if (eps_out != nullptr) eps_out->setOnes();
+    return;
+  }
+
+  SymmetricBetaSampler sample_eps(beta);
+  for (int k = 0; k < n; ++k) {
+    // eps * a + (1 - eps) * b (not b + eps * (a - b)) keeps eps = 0 and eps = 1
+    // exact endpoints.
+    const float eps = sample_eps(rng);
+    const float rest = 1.0f - eps;
+    out.obs.row(k) = eps * t.obs.row(k) + rest * t1.obs.row(k);
+    out.action.row(k) = eps * t.action.row(k) + rest * t1.action.row(k);
+    out.reward[k] = eps * t.reward[k] + rest * t1.reward[k];
+    out.next_obs.row(k) = eps * t.next_obs.row(k) + rest * t1.next_obs.row(k);
+    out.terminal[k] = eps * t.terminal[k] + rest * t1.terminal[k];
+    if (eps_out != nullptr) (*eps_out)[k] = eps;
+  }
+}
+
+}  // namespace mact::learner

@@ -1,0 +1,56 @@
+#pragma once
+/// Continuous-transition mixup (Lin et al. 2021; DESIGN.md "Learning"):
+/// a consecutive pair (T_t, T_{t+1}) of one agent in one episode becomes
+///   T = eps * T_t + (1 - eps) * T_{t+1},   eps ~ Beta(beta, beta),
+/// applied with the same eps to all five fields (s, a, r, s', d).
+
+#include <random>
+
+#include <Eigen/Core>
+
+#include "common/util/rng.h"
+#include "learner/transition_batch.h"
+
+namespace mact::learner {
+
+/// Definition of the mixup step; validate() throws common::ConfigError.
+struct MixupConfig {
+  /// false: plain SAC, every sample is T_t unchanged.
+  bool enabled = true;
+  /// Beta(beta, beta) shape at the start of training, in (0, 1]. The
+  /// reference code starts at 1 (eps uniform on [0, 1]).
+  float initial_beta = 1.0f;
+  /// true: the discriminator's BetaSolver tunes beta; false: initial_beta
+  /// stays fixed.
+  bool adapt_beta = true;
+
+  void validate() const;
+  /// The beta to pass to mix(): current_beta when enabled, else 0 (plain SAC).
+  float mix_beta(float current_beta) const { return enabled ? current_beta : 0.0f; }
+};
+
+/// eps ~ Beta(beta, beta) drawn as X / (X + Y), X, Y ~ Gamma(beta, 1).
+/// Holds the Gamma distribution so a batch reuses it. beta must be finite
+/// and > 0. For very small beta both Gamma draws can underflow to 0; then eps
+/// is 0 or 1 with probability 1/2 each (the beta -> 0 limit).
+class SymmetricBetaSampler {
+ public:
+  explicit SymmetricBetaSampler(float beta);
+  /// A draw in [0, 1].
+  float operator()(common::Rng& rng);
+  float beta() const { return beta_; }
+
+ private:
+  float beta_;
+  std::gamma_distribution<double> gamma_;
+};
+
+/// out = eps * t + (1 - eps) * t1 row by row, with one eps ~ Beta(beta, beta)
+/// per row shared by obs, action, reward, next_obs and terminal. t and t1
+/// must have the same rows and dims (checked). beta <= 0 means no mixup: out
+/// is a bit-identical copy of t, eps is 1 and rng is not used. eps_out, when
+/// given, receives the per-row eps (batch). out must not alias t or t1.
+void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
+         TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr);
+
+}  // namespace mact::learner

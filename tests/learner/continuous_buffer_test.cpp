@@ -1,0 +1,423 @@
+#include "learner/continuous_buffer.h"
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <set>
+#include <tuple>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/util/config_error.h"
+
+namespace mact::learner {
+namespace {
+
+// Observations encode where they come from, so a sampled row can be traced:
+// obs[0] = actor * 100 + agent, obs[1] = episode, obs[2] = step, obs[3] = 0.25 * step.
+constexpr int kObsDim = 4;
+constexpr int kActDim = 2;
+
+std::vector<float> encode_obs(std::uint32_t actor, std::uint32_t agent, std::uint64_t episode,
+                              std::uint32_t step) {
+  return {static_cast<float>(actor * 100 + agent), static_cast<float>(episode),
+          static_cast<float>(step), 0.25f * static_cast<float>(step)};
+}
+
+float reward_of(std::uint32_t step) { return 0.5f * static_cast<float>(step) - 1.0f; }
+
+TransitionChunk make_chunk(std::uint32_t actor, std::uint32_t agent, std::uint64_t episode,
+                           std::uint32_t first_step, int steps, bool terminal_last = false,
+                           bool truncated = false) {
+  TransitionChunk chunk;
+  chunk.actor_id = actor;
+  chunk.agent_id = agent;
+  chunk.episode_id = episode;
+  chunk.first_step = first_step;
+  chunk.obs_dim = kObsDim;
+  chunk.act_dim = kActDim;
+  for (int k = 0; k < steps; ++k) {
+    const std::uint32_t step = first_step + static_cast<std::uint32_t>(k);
+    const auto obs = encode_obs(actor, agent, episode, step);
+    chunk.obs.insert(chunk.obs.end(), obs.begin(), obs.end());
+    // action[0] carries the step too, so action rows can be traced.
+    chunk.actions.push_back(static_cast<float>(step) / 1000.0f);
+    chunk.actions.push_back(-0.5f);
+    chunk.rewards.push_back(reward_of(step));
+    chunk.terminals.push_back(terminal_last && k + 1 == steps ? 1 : 0);
+  }
+  chunk.truncated = truncated;
+  chunk.next_obs_last =
+      encode_obs(actor, agent, episode, first_step + static_cast<std::uint32_t>(steps));
+  return chunk;
+}
+
+ContinuousBufferConfig small_config(std::int64_t capacity) {
+  ContinuousBufferConfig config;
+  config.capacity = capacity;
+  config.obs_dim = kObsDim;
+  config.act_dim = kActDim;
+  return config;
+}
+
+void add_steps(ContinuousTransitionBuffer& buffer, std::uint32_t actor, std::uint32_t agent,
+               std::uint64_t episode, std::uint32_t first, std::uint32_t last_inclusive,
+               bool end_episode) {
+  for (std::uint32_t step = first; step <= last_inclusive; ++step) {
+    const auto obs = encode_obs(actor, agent, episode, step);
+    const auto next = encode_obs(actor, agent, episode, step + 1);
+    const std::vector<float> action{static_cast<float>(step) / 1000.0f, -0.5f};
+    ASSERT_EQ(buffer.add_step(actor, agent, episode, step, obs, action, reward_of(step), false,
+                              next, end_episode && step == last_inclusive),
+              ChunkStatus::kAccepted);
+  }
+}
+
+// Checks every invariant a sampled transition row must satisfy.
+void expect_consistent_transition(const TransitionBatch& b, int row) {
+  ASSERT_EQ(b.next_obs(row, 0), b.obs(row, 0)) << "next_obs from another agent";
+  ASSERT_EQ(b.next_obs(row, 1), b.obs(row, 1)) << "next_obs from another episode";
+  ASSERT_EQ(b.next_obs(row, 2), b.obs(row, 2) + 1.0f) << "next_obs is not the next step";
+  const auto step = static_cast<std::uint32_t>(b.obs(row, 2));
+  ASSERT_EQ(b.obs(row, 3), 0.25f * static_cast<float>(step));
+  ASSERT_EQ(b.action(row, 0), static_cast<float>(step) / 1000.0f) << "action of another step";
+  ASSERT_EQ(b.reward[row], reward_of(step)) << "reward of another step";
+}
+
+void expect_valid_pairs(const TransitionBatch& t, const TransitionBatch& t1) {
+  ASSERT_EQ(t.size(), t1.size());
+  for (int row = 0; row < t.size(); ++row) {
+    expect_consistent_transition(t, row);
+    expect_consistent_transition(t1, row);
+    for (int j = 0; j < kObsDim; ++j) {
+      ASSERT_EQ(t.next_obs(row, j), t1.obs(row, j)) << "t.next_obs != t1.obs";
+    }
+    ASSERT_EQ(t.terminal[row], 0.0f) << "a terminal step starts a pair";
+  }
+}
+
+// A hand-built buffer: two chunks of one segment, a gap (lost chunk), a
+// terminal episode end, a truncated episode, an interleaved second agent, and
+// a third agent fed step by step.
+class HandBuiltBuffer : public ::testing::Test {
+ protected:
+  HandBuiltBuffer() : buffer_(small_config(1000)) {
+    auto add = [&](const TransitionChunk& c) {
+      ASSERT_EQ(buffer_.add_chunk(c), ChunkStatus::kAccepted);
+    };
+    add(make_chunk(1, 0, 5, 0, 10));          // steps 0..9
+    add(make_chunk(1, 1, 5, 0, 8));           // other agent, interleaved
+    add(make_chunk(1, 0, 5, 10, 10));         // 10..19 continues the segment
+    add(make_chunk(1, 1, 5, 8, 8));           // 8..15 continues
+    add(make_chunk(1, 0, 5, 25, 5, true));    // 20..24 lost: gap; 29 terminal
+    add(make_chunk(1, 0, 6, 0, 5, false, true));  // new episode, truncated at 4
+    add_steps(buffer_, 2, 0, 3, 0, 20, true);  // 21 steps one by one
+  }
+  ContinuousTransitionBuffer buffer_;
+};
+
+TEST_F(HandBuiltBuffer, CountsTransitionsPairsAndSegments) {
+  // Transitions: 20 + 5 + 5 (actor 1 agent 0) + 16 (agent 1) + 21 (actor 2).
+  EXPECT_EQ(buffer_.size(), 67);
+  // Pairs: 19 over steps 0..19 (incl. the chunk boundary 9->10), 4 after the
+  // gap, 4 in episode 6, 15 for agent 1, 20 for actor 2.
+  EXPECT_EQ(buffer_.num_pairs(), 62);
+  EXPECT_EQ(buffer_.num_segments(), 5);
+  EXPECT_EQ(buffer_.counters().gaps, 1u);
+  EXPECT_EQ(buffer_.counters().segments_started, 5u);
+  EXPECT_EQ(buffer_.counters().dropped_total(), 0u);
+  // Stored once: one record per transition plus one tail per segment.
+  EXPECT_EQ(buffer_.bytes_used(),
+            72 * ContinuousTransitionBuffer::bytes_per_slot(kObsDim, kActDim));
+}
+
+TEST_F(HandBuiltBuffer, SampledPairsNeverCrossEpisodeGapOrAgent) {
+  common::Rng rng(7);
+  TransitionBatch t;
+  TransitionBatch t1;
+  std::set<std::tuple<float, float, float>> starts;
+  for (int round = 0; round < 100; ++round) {
+    buffer_.sample_pairs(256, rng, t, t1);
+    expect_valid_pairs(t, t1);
+    if (HasFatalFailure()) return;
+    for (int row = 0; row < t.size(); ++row) starts.insert({t.obs(row, 0), t.obs(row, 1), t.obs(row, 2)});
+  }
+  // Every pair start is reachable, and no other.
+  EXPECT_EQ(static_cast<std::int64_t>(starts.size()), buffer_.num_pairs());
+  EXPECT_EQ(starts.count({100.0f, 5.0f, 9.0f}), 1u) << "chunk-boundary pair 9->10 missing";
+  EXPECT_EQ(starts.count({100.0f, 5.0f, 19.0f}), 0u) << "pair across the gap";
+  EXPECT_EQ(starts.count({100.0f, 5.0f, 29.0f}), 0u) << "terminal step starts a pair";
+  EXPECT_EQ(starts.count({100.0f, 6.0f, 4.0f}), 0u) << "pair past the episode end";
+}
+
+TEST_F(HandBuiltBuffer, SampledTransitionsAreConsistentAndTerminalOnlyAtEpisodeEnd) {
+  common::Rng rng(8);
+  TransitionBatch b;
+  std::set<std::tuple<float, float, float>> seen;
+  for (int round = 0; round < 100; ++round) {
+    buffer_.sample(256, rng, b);
+    for (int row = 0; row < b.size(); ++row) {
+      expect_consistent_transition(b, row);
+      if (HasFatalFailure()) return;
+      const bool is_terminal_step = b.obs(row, 0) == 100.0f && b.obs(row, 1) == 5.0f &&
+                                    b.obs(row, 2) == 29.0f;
+      ASSERT_EQ(b.terminal[row], is_terminal_step ? 1.0f : 0.0f);
+      seen.insert({b.obs(row, 0), b.obs(row, 1), b.obs(row, 2)});
+    }
+  }
+  EXPECT_EQ(static_cast<std::int64_t>(seen.size()), buffer_.size());
+}
+
+TEST(ContinuousBuffer, SamplingIsUniform) {
+  // 10 one-step episodes: half the records are tails, which sample() rejects.
+  ContinuousTransitionBuffer buffer(small_config(100));
+  for (std::uint64_t episode = 0; episode < 10; ++episode) {
+    ASSERT_EQ(buffer.add_chunk(make_chunk(0, 0, episode, 0, 1, true)), ChunkStatus::kAccepted);
+  }
+  ASSERT_EQ(buffer.size(), 10);
+  EXPECT_EQ(buffer.num_pairs(), 0);
+  common::Rng rng(3);
+  TransitionBatch b;
+  std::vector<int> counts(10, 0);
+  for (int round = 0; round < 200; ++round) {
+    buffer.sample(500, rng, b);
+    for (int row = 0; row < b.size(); ++row) ++counts[static_cast<std::size_t>(b.obs(row, 1))];
+  }
+  for (int count : counts) EXPECT_NEAR(count, 10000, 500);  // ~5 sigma
+}
+
+TEST(ContinuousBuffer, PairSamplingIsUniform) {
+  ContinuousTransitionBuffer buffer(small_config(100));
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 0, 0, 0, 6)), ChunkStatus::kAccepted);  // 5 pairs
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 1, 0, 0, 6)), ChunkStatus::kAccepted);  // 5 pairs
+  ASSERT_EQ(buffer.num_pairs(), 10);
+  common::Rng rng(4);
+  TransitionBatch t;
+  TransitionBatch t1;
+  std::vector<int> counts(10, 0);
+  for (int round = 0; round < 200; ++round) {
+    buffer.sample_pairs(500, rng, t, t1);
+    for (int row = 0; row < t.size(); ++row) {
+      ++counts[static_cast<std::size_t>(t.obs(row, 0) * 5 + t.obs(row, 2))];
+    }
+  }
+  for (int count : counts) EXPECT_NEAR(count, 10000, 500);
+}
+
+TEST(ContinuousBuffer, CapacityRespectedAndEvictionIsFifo) {
+  ContinuousTransitionBuffer buffer(small_config(50));
+  add_steps(buffer, 0, 0, 0, 0, 199, false);  // 200 records written as one segment + tail
+  EXPECT_EQ(buffer.size(), 49);  // 50 records: 49 transitions and the tail
+  EXPECT_EQ(buffer.num_pairs(), 48);
+  EXPECT_EQ(buffer.num_segments(), 1);
+  EXPECT_EQ(buffer.counters().records_evicted, 201u - 50u);
+  EXPECT_EQ(buffer.bytes_used(), buffer.bytes_reserved());
+  common::Rng rng(5);
+  TransitionBatch b;
+  float lowest = 1e9f;
+  float highest = -1.0f;
+  for (int round = 0; round < 50; ++round) {
+    buffer.sample(256, rng, b);
+    lowest = std::min(lowest, b.obs.col(2).minCoeff());
+    highest = std::max(highest, b.obs.col(2).maxCoeff());
+  }
+  EXPECT_EQ(lowest, 151.0f) << "the oldest 151 steps must be evicted first";
+  EXPECT_EQ(highest, 199.0f);
+}
+
+TEST(ContinuousBuffer, RandomStreamKeepsInvariantsUnderEviction) {
+  // Interleaved agents, random chunk sizes, lost chunks, episode ends and a
+  // ring small enough to evict constantly.
+  ContinuousTransitionBuffer buffer(small_config(97));
+  common::Rng rng(11);
+  std::uniform_int_distribution<int> pick_agent(0, 5);
+  std::uniform_int_distribution<int> pick_steps(1, 7);
+  std::uniform_int_distribution<int> pick_event(0, 9);
+  std::vector<std::uint64_t> episode(6, 0);
+  std::vector<std::uint32_t> next_step(6, 0);
+  TransitionBatch t;
+  TransitionBatch t1;
+  for (int iter = 0; iter < 3000; ++iter) {
+    const int agent = pick_agent(rng);
+    const auto a = static_cast<std::size_t>(agent);
+    const int steps = pick_steps(rng);
+    const int event = pick_event(rng);
+    if (event == 0) next_step[a] += 3;  // a lost chunk
+    const bool terminal = event == 1;
+    const bool truncated = event == 2;
+    ASSERT_EQ(buffer.add_chunk(make_chunk(agent / 3, agent % 3, episode[a], next_step[a], steps,
+                                          terminal, truncated)),
+              ChunkStatus::kAccepted);
+    next_step[a] += static_cast<std::uint32_t>(steps);
+    if (terminal || truncated) {
+      ++episode[a];
+      next_step[a] = 0;
+    }
+    ASSERT_LE(buffer.size(), 97);
+    ASSERT_LE(buffer.size() + buffer.num_segments(), 97);
+    if (buffer.num_pairs() > 0) {
+      buffer.sample_pairs(16, rng, t, t1);
+      expect_valid_pairs(t, t1);
+      if (HasFatalFailure()) return;
+    }
+    buffer.sample(16, rng, t);
+    for (int row = 0; row < t.size(); ++row) expect_consistent_transition(t, row);
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(buffer.counters().records_evicted, 10000u);
+  EXPECT_EQ(buffer.counters().dropped_total(), 0u);
+}
+
+TEST(ContinuousBuffer, ContinuationThatDoesNotMatchTheTailStartsANewSegment) {
+  ContinuousTransitionBuffer buffer(small_config(100));
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 0, 0, 0, 5)), ChunkStatus::kAccepted);
+  TransitionChunk next = make_chunk(0, 0, 0, 5, 5);
+  next.obs[3] += 1.0f;  // obs of step 5 differs from the stored next_obs of step 4
+  ASSERT_EQ(buffer.add_chunk(next), ChunkStatus::kAccepted);
+  EXPECT_EQ(buffer.counters().continuity_breaks, 1u);
+  EXPECT_EQ(buffer.num_segments(), 2);
+  EXPECT_EQ(buffer.num_pairs(), 8);  // 4 + 4, no pair 4->5
+  EXPECT_EQ(buffer.size(), 10);
+}
+
+TEST(ContinuousBuffer, BadChunksAreDroppedAndCounted) {
+  ContinuousTransitionBuffer buffer(small_config(20));
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 0, 3, 0, 4)), ChunkStatus::kAccepted);
+  const std::int64_t size_before = buffer.size();
+  const std::int64_t pairs_before = buffer.num_pairs();
+
+  TransitionChunk wrong_dims = make_chunk(0, 1, 0, 0, 3);
+  wrong_dims.obs_dim = kObsDim + 1;
+  EXPECT_EQ(buffer.add_chunk(wrong_dims), ChunkStatus::kBadDims);
+  TransitionChunk wrong_act = make_chunk(0, 1, 0, 0, 3);
+  wrong_act.act_dim = 1;
+  EXPECT_EQ(buffer.add_chunk(wrong_act), ChunkStatus::kBadDims);
+
+  TransitionChunk short_obs = make_chunk(0, 1, 0, 0, 3);
+  short_obs.obs.pop_back();
+  EXPECT_EQ(buffer.add_chunk(short_obs), ChunkStatus::kBadSize);
+  TransitionChunk long_actions = make_chunk(0, 1, 0, 0, 3);
+  long_actions.actions.push_back(0.0f);
+  EXPECT_EQ(buffer.add_chunk(long_actions), ChunkStatus::kBadSize);
+  TransitionChunk few_terminals = make_chunk(0, 1, 0, 0, 3);
+  few_terminals.terminals.pop_back();
+  EXPECT_EQ(buffer.add_chunk(few_terminals), ChunkStatus::kBadSize);
+  TransitionChunk no_next = make_chunk(0, 1, 0, 0, 3);
+  no_next.next_obs_last.clear();
+  EXPECT_EQ(buffer.add_chunk(no_next), ChunkStatus::kBadSize);
+  TransitionChunk empty = make_chunk(0, 1, 0, 0, 0);
+  EXPECT_EQ(buffer.add_chunk(empty), ChunkStatus::kBadSize);
+  TransitionChunk step_overflow = make_chunk(0, 1, 0, 0, 3);
+  step_overflow.first_step = std::numeric_limits<std::uint32_t>::max() - 1;
+  EXPECT_EQ(buffer.add_chunk(step_overflow), ChunkStatus::kBadSize);
+
+  TransitionChunk nan_obs = make_chunk(0, 1, 0, 0, 3);
+  nan_obs.obs[5] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(buffer.add_chunk(nan_obs), ChunkStatus::kNonFinite);
+  TransitionChunk inf_reward = make_chunk(0, 1, 0, 0, 3);
+  inf_reward.rewards[1] = std::numeric_limits<float>::infinity();
+  EXPECT_EQ(buffer.add_chunk(inf_reward), ChunkStatus::kNonFinite);
+  TransitionChunk nan_action = make_chunk(0, 1, 0, 0, 3);
+  nan_action.actions[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(buffer.add_chunk(nan_action), ChunkStatus::kNonFinite);
+  TransitionChunk nan_next = make_chunk(0, 1, 0, 0, 3);
+  nan_next.next_obs_last[0] = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_EQ(buffer.add_chunk(nan_next), ChunkStatus::kNonFinite);
+
+  TransitionChunk mid_terminal = make_chunk(0, 1, 0, 0, 3);
+  mid_terminal.terminals[1] = 1;
+  EXPECT_EQ(buffer.add_chunk(mid_terminal), ChunkStatus::kBadTerminal);
+  TransitionChunk bad_flag = make_chunk(0, 1, 0, 0, 3);
+  bad_flag.terminals[2] = 2;
+  EXPECT_EQ(buffer.add_chunk(bad_flag), ChunkStatus::kBadTerminal);
+
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 0, 2, 0, 3)), ChunkStatus::kOutOfOrder);  // old episode
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 0, 3, 2, 3)), ChunkStatus::kOutOfOrder);  // overlap
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 0, 3, 0, 4)), ChunkStatus::kOutOfOrder);  // replay
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 1, 0, 0, 20)), ChunkStatus::kTooLarge);
+
+  const std::vector<float> obs3(3, 0.0f);
+  const std::vector<float> obs(kObsDim, 0.0f);
+  const std::vector<float> act(kActDim, 0.0f);
+  EXPECT_EQ(buffer.add_step(0, 2, 0, 0, obs3, act, 0.0f, false, obs, false),
+            ChunkStatus::kBadSize);
+
+  EXPECT_EQ(buffer.size(), size_before) << "a dropped chunk changed the buffer";
+  EXPECT_EQ(buffer.num_pairs(), pairs_before);
+  const BufferCounters& c = buffer.counters();
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kBadDims)], 2u);
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kBadSize)], 7u);
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kNonFinite)], 4u);
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kBadTerminal)], 2u);
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kOutOfOrder)], 3u);
+  EXPECT_EQ(c.dropped[static_cast<std::size_t>(ChunkStatus::kTooLarge)], 1u);
+  EXPECT_EQ(c.dropped_total(), 19u);
+  EXPECT_EQ(c.chunks_accepted, 1u);
+
+  // The sequence still continues normally after the rejected chunks.
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 0, 3, 4, 2, true)), ChunkStatus::kAccepted);
+  EXPECT_EQ(buffer.num_pairs(), pairs_before + 2);
+  // ...and nothing follows its terminal step.
+  EXPECT_EQ(buffer.add_chunk(make_chunk(0, 0, 3, 6, 2)), ChunkStatus::kOutOfOrder);
+}
+
+TEST(ContinuousBuffer, BytesPerStoredTransition) {
+  ContinuousBufferConfig config;
+  config.capacity = 4096;
+  config.obs_dim = 54;
+  config.act_dim = 2;
+  ContinuousTransitionBuffer buffer(config);
+  // 4*(54 + 2) + 4 reward + 4 link + 4 pair position + 4 pair index + 1 flags.
+  EXPECT_EQ(ContinuousTransitionBuffer::bytes_per_slot(54, 2), 241u);
+  TransitionChunk chunk;
+  chunk.obs_dim = 54;
+  chunk.act_dim = 2;
+  chunk.obs.assign(50 * 54, 0.1f);
+  chunk.actions.assign(50 * 2, 0.2f);
+  chunk.rewards.assign(50, 0.3f);
+  chunk.terminals.assign(50, 0);
+  chunk.next_obs_last.assign(54, 0.1f);
+  for (std::uint32_t first = 0; first < 1000; first += 50) {
+    chunk.first_step = first;
+    ASSERT_EQ(buffer.add_chunk(chunk), ChunkStatus::kAccepted);
+  }
+  ASSERT_EQ(buffer.size(), 1000);
+  ASSERT_EQ(buffer.num_segments(), 1);
+  // One segment of 1000 steps: 1001 records.
+  EXPECT_NEAR(buffer.bytes_per_transition(), 241.0 * 1001.0 / 1000.0, 1e-9);
+  const double payload = (54 + 2 + 2) * 4;  // obs, action, reward, terminal
+  EXPECT_LT(buffer.bytes_per_transition(), payload + 16.0);
+  EXPECT_LT(buffer.bytes_per_transition(), 0.6 * (2 * 54 + 2 + 2) * 4);  // vs obs + next_obs
+  EXPECT_EQ(buffer.bytes_reserved(), 4096u * 241u);
+}
+
+TEST(ContinuousBuffer, ConfigIsValidated) {
+  ContinuousBufferConfig config = small_config(1);
+  EXPECT_THROW(ContinuousTransitionBuffer{config}, common::ConfigError);
+  config = small_config(10);
+  config.obs_dim = 0;
+  EXPECT_THROW(ContinuousTransitionBuffer{config}, common::ConfigError);
+  config = small_config(10);
+  config.act_dim = -1;
+  EXPECT_THROW(ContinuousTransitionBuffer{config}, common::ConfigError);
+  config = small_config(10);
+  config.max_sequences = 0;
+  EXPECT_THROW(ContinuousTransitionBuffer{config}, common::ConfigError);
+}
+
+TEST(ContinuousBuffer, SequenceTableIsBounded) {
+  ContinuousBufferConfig config = small_config(10);
+  config.max_sequences = 2;
+  ContinuousTransitionBuffer buffer(config);
+  for (std::uint32_t agent = 0; agent < 6; ++agent) {
+    ASSERT_EQ(buffer.add_chunk(make_chunk(0, agent, 0, 0, 1)), ChunkStatus::kAccepted);
+  }
+  // Records 10: agents 0..4 each wrote 2; agent 5 evicted agent 0's. Tracking
+  // forgot sequences whose tails were evicted, or stopped tracking.
+  EXPECT_LE(buffer.size(), 5);
+  EXPECT_GT(buffer.counters().untracked_sequences, 0u);
+}
+
+}  // namespace
+}  // namespace mact::learner
