@@ -163,10 +163,12 @@ void Sac::sample_actions(const RowMatrix& head, RowMatrix& action, Eigen::Vector
   std_ = std_.array().exp();
   pre_tanh_ = head.leftCols(a).array() + std_.array() * noise_.array();
   action = pre_tanh_.array().tanh();
-  // log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u)), stable for large |u|.
+  // log(1 - tanh(u)^2) = 2 (log 2 - u - softplus(-2u)), stable for large |u|;
+  // softplus(x) = max(x, 0) + log(1 + e^-|x|) (vectorised log; 1 + e^-|x| is in
+  // (1, 2], so log1p buys nothing at float precision).
   const auto u = pre_tanh_.array();
   const auto minus_2u = -2.0f * u;
-  log_prob -= (2.0f * (kLog2 - u - (minus_2u.cwiseMax(0.0f) + (-minus_2u.abs()).exp().log1p())))
+  log_prob -= (2.0f * (kLog2 - u - (minus_2u.cwiseMax(0.0f) + (1.0f + (-minus_2u.abs()).exp()).log())))
                   .rowwise()
                   .sum()
                   .matrix();

@@ -105,22 +105,16 @@ void Mlp::forward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* input
     RowMatrix& z = ws.activations[static_cast<std::size_t>(l)];
     z.resize(batch, layer_sizes_[static_cast<std::size_t>(l) + 1]);
     const ConstWeightMap w = weight(l);
+    // Start from the broadcast bias and let the GEMM accumulate into it: saves
+    // the zero fill of `z = x W` and a separate bias pass.
+    z.rowwise() = bias(l).transpose();
     if (l == 0) {
-      if (cols_b == 0) {
-        z.noalias() = input_a * w;
-      } else {
-        z.noalias() = input_a * w.topRows(cols_a);
-        z.noalias() += *input_b * w.bottomRows(cols_b);
-      }
+      z.noalias() += input_a * w.topRows(cols_a);
+      if (cols_b > 0) z.noalias() += *input_b * w.bottomRows(cols_b);
     } else {
-      z.noalias() = ws.activations[static_cast<std::size_t>(l) - 1] * w;
+      z.noalias() += ws.activations[static_cast<std::size_t>(l) - 1] * w;
     }
-    const ConstBiasMap b = bias(l);
-    if (l + 1 < layers) {
-      z = (z.rowwise() + b.transpose()).cwiseMax(0.0f);
-    } else {
-      z.rowwise() += b.transpose();
-    }
+    if (l + 1 < layers) z = z.cwiseMax(0.0f);
   }
 }
 
