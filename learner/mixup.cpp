@@ -12,20 +12,6 @@ void MixupConfig::validate() const {
                   "mixup", "initial_beta", initial_beta, "finite and in (0, 1]");
 }
 
-SymmetricBetaSampler::SymmetricBetaSampler(float beta) : beta_(beta), gamma_(beta, 1.0) {
-  MACT_CHECK(std::isfinite(beta) && beta > 0.0f) << "beta = " << beta;
-}
-
-float SymmetricBetaSampler::operator()(common::Rng& rng) {
-  const double x = gamma_(rng);
-  const double y = gamma_(rng);
-  const double sum = x + y;
-  if (!(sum > 0.0) || !std::isfinite(sum)) {
-    return (rng() & 1U) != 0 ? 1.0f : 0.0f;
-  }
-  return static_cast<float>(x / sum);
-}
-
 void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
          TransitionBatch& out, Eigen::VectorXf* eps_out) {
   MACT_CHECK(&out != &t && &out != &t1) << "mix() output must not alias its inputs";

@@ -4,10 +4,12 @@
 ///   T = eps * T_t + (1 - eps) * T_{t+1},   eps ~ Beta(beta, beta),
 /// applied with the same eps to all five fields (s, a, r, s', d).
 
+#include <cmath>
 #include <random>
 
 #include <Eigen/Core>
 
+#include "common/check.h"
 #include "common/util/rng.h"
 #include "learner/transition_batch.h"
 
@@ -31,13 +33,22 @@ struct MixupConfig {
 
 /// eps ~ Beta(beta, beta) drawn as X / (X + Y), X, Y ~ Gamma(beta, 1).
 /// Holds the Gamma distribution so a batch reuses it. beta must be finite
-/// and > 0. For very small beta both Gamma draws can underflow to 0; then eps
-/// is 0 or 1 with probability 1/2 each (the beta -> 0 limit).
+/// and > 0 (checked). For very small beta both Gamma draws can underflow to
+/// 0; then eps is 0 or 1 with probability 1/2 each (the beta -> 0 limit).
+/// Header-only so the discriminator can draw eps without linking the learner.
 class SymmetricBetaSampler {
  public:
-  explicit SymmetricBetaSampler(float beta);
+  explicit SymmetricBetaSampler(float beta) : beta_(beta), gamma_(beta, 1.0) {
+    MACT_CHECK(std::isfinite(beta) && beta > 0.0f) << "beta = " << beta;
+  }
   /// A draw in [0, 1].
-  float operator()(common::Rng& rng);
+  float operator()(common::Rng& rng) {
+    const double x = gamma_(rng);
+    const double y = gamma_(rng);
+    const double sum = x + y;
+    if (!(sum > 0.0) || !std::isfinite(sum)) return (rng() & 1U) != 0 ? 1.0f : 0.0f;
+    return static_cast<float>(x / sum);
+  }
   float beta() const { return beta_; }
 
  private:
