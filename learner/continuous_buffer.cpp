@@ -289,26 +289,28 @@ void ContinuousTransitionBuffer::fill_row(TransitionBatch& out, int row, std::ui
   out.terminal[row] = (flags_[slot] & kTerminalBit) ? 1.0f : 0.0f;
 }
 
+std::uint32_t ContinuousTransitionBuffer::random_transition_slot(common::Rng& rng) const {
+  const auto live = static_cast<std::uint64_t>(live_records());
+  const std::uint64_t oldest = next_serial_ - live;
+  std::uniform_int_distribution<std::uint64_t> pick(0, live - 1);
+  std::uint64_t serial = oldest + pick(rng);
+  int tries = 1;
+  while (!(flags_[slot_of(serial)] & kTransitionBit) && tries < kMaxRejections) {
+    serial = oldest + pick(rng);
+    ++tries;
+  }
+  // Fallback keeps the loop bounded: the next transition after the last draw.
+  while (!(flags_[slot_of(serial)] & kTransitionBit)) {
+    serial = serial + 1 < next_serial_ ? serial + 1 : oldest;
+  }
+  return slot_of(serial);
+}
+
 void ContinuousTransitionBuffer::sample(int n, common::Rng& rng, TransitionBatch& out) const {
   MACT_CHECK(n > 0) << "n = " << n;
   MACT_CHECK(transitions_ > 0) << "sample() from an empty buffer";
   out.resize(n, config_.obs_dim, config_.act_dim);
-  const auto live = static_cast<std::uint64_t>(live_records());
-  const std::uint64_t oldest = next_serial_ - live;
-  std::uniform_int_distribution<std::uint64_t> pick(0, live - 1);
-  for (int row = 0; row < n; ++row) {
-    std::uint64_t serial = oldest + pick(rng);
-    int tries = 1;
-    while (!(flags_[slot_of(serial)] & kTransitionBit) && tries < kMaxRejections) {
-      serial = oldest + pick(rng);
-      ++tries;
-    }
-    // Fallback keeps the loop bounded: the next transition after the last draw.
-    while (!(flags_[slot_of(serial)] & kTransitionBit)) {
-      serial = serial + 1 < next_serial_ ? serial + 1 : oldest;
-    }
-    fill_row(out, row, slot_of(serial));
-  }
+  for (int row = 0; row < n; ++row) fill_row(out, row, random_transition_slot(rng));
 }
 
 void ContinuousTransitionBuffer::sample_pairs(int n, common::Rng& rng, TransitionBatch& t,
@@ -322,6 +324,20 @@ void ContinuousTransitionBuffer::sample_pairs(int n, common::Rng& rng, Transitio
     const std::uint32_t slot = pair_starts_[pick(rng)];
     fill_row(t, row, slot);
     fill_row(t1, row, next_[slot]);
+  }
+}
+
+void ContinuousTransitionBuffer::sample_with_successor(int n, common::Rng& rng, TransitionBatch& t,
+                                                       TransitionBatch& t1) const {
+  MACT_CHECK(n > 0) << "n = " << n;
+  MACT_CHECK(transitions_ > 0) << "sample_with_successor() from an empty buffer";
+  t.resize(n, config_.obs_dim, config_.act_dim);
+  t1.resize(n, config_.obs_dim, config_.act_dim);
+  for (int row = 0; row < n; ++row) {
+    const std::uint32_t slot = random_transition_slot(rng);
+    fill_row(t, row, slot);
+    // A pair start is exactly "non-terminal with a stored successor in the segment".
+    fill_row(t1, row, pair_pos_[slot] != kNoPair ? next_[slot] : slot);
   }
 }
 

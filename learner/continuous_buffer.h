@@ -132,6 +132,15 @@ class ContinuousTransitionBuffer {
   /// Preconditions: n > 0, num_pairs() > 0.
   void sample_pairs(int n, common::Rng& rng, TransitionBatch& t, TransitionBatch& t1) const;
 
+  /// n transitions uniformly over ALL stored transitions into `t` (as
+  /// sample()), and into `t1` each one's successor T_{t+1} in the same segment
+  /// where it has one (it is not terminal and the next step is stored); where
+  /// it has none, t1's row is a copy of t's row, so that any mixup of the two
+  /// rows gives T_t exactly (the reference code's eps = 1 at episode ends).
+  /// Unlike sample_pairs(), terminal transitions are sampled at their share.
+  void sample_with_successor(int n, common::Rng& rng, TransitionBatch& t,
+                             TransitionBatch& t1) const;
+
   std::int64_t size() const { return transitions_; }  ///< stored transitions
   std::int64_t num_pairs() const { return static_cast<std::int64_t>(pair_starts_.size()); }
   /// Segments with at least their tail record still stored.
@@ -185,6 +194,7 @@ class ContinuousTransitionBuffer {
   void add_pair_start(std::uint32_t slot);
   void remove_pair_start(std::uint32_t slot);
   void fill_row(TransitionBatch& out, int row, std::uint32_t slot) const;
+  std::uint32_t random_transition_slot(common::Rng& rng) const;  // live records > 0
   SequenceState* track_new(std::uint64_t key);  // nullptr when full
 
   ContinuousBufferConfig config_;

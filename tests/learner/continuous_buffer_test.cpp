@@ -169,6 +169,47 @@ TEST_F(HandBuiltBuffer, SampledTransitionsAreConsistentAndTerminalOnlyAtEpisodeE
   EXPECT_EQ(static_cast<std::int64_t>(seen.size()), buffer_.size());
 }
 
+TEST_F(HandBuiltBuffer, SampleWithSuccessorPairsOrRepeatsTheRow) {
+  common::Rng rng(9);
+  TransitionBatch t;
+  TransitionBatch t1;
+  int successors = 0;
+  int repeats = 0;
+  int terminals = 0;
+  for (int round = 0; round < 50; ++round) {
+    buffer_.sample_with_successor(256, rng, t, t1);
+    for (int row = 0; row < t.size(); ++row) {
+      expect_consistent_transition(t, row);
+      expect_consistent_transition(t1, row);
+      if (HasFatalFailure()) return;
+      const bool same_row = t.obs.row(row) == t1.obs.row(row);
+      if (same_row) {
+        ++repeats;
+        ASSERT_TRUE(t.action.row(row) == t1.action.row(row));
+        ASSERT_EQ(t.reward[row], t1.reward[row]);
+        ASSERT_EQ(t.terminal[row], t1.terminal[row]);
+        // Only steps without a stored successor: the terminal step, the step
+        // before the gap, the ends of the truncated/ended episodes.
+        const float key = t.obs(row, 0);
+        const float episode = t.obs(row, 1);
+        const float step = t.obs(row, 2);
+        const bool no_successor = (key == 100.0f && episode == 5.0f && (step == 19.0f || step == 29.0f)) ||
+                                  (key == 100.0f && episode == 6.0f && step == 4.0f) ||
+                                  (key == 101.0f && step == 15.0f) || (key == 200.0f && step == 20.0f);
+        ASSERT_TRUE(no_successor) << "step " << step << " of " << key << " has a successor";
+      } else {
+        ++successors;
+        for (int j = 0; j < kObsDim; ++j) ASSERT_EQ(t.next_obs(row, j), t1.obs(row, j));
+        ASSERT_EQ(t.terminal[row], 0.0f);
+      }
+      if (t.terminal[row] == 1.0f) ++terminals;
+    }
+  }
+  // 62 of 67 transitions have a successor; the terminal step is sampled too.
+  EXPECT_NEAR(static_cast<double>(repeats) / (repeats + successors), 5.0 / 67.0, 0.02);
+  EXPECT_GT(terminals, 0);
+}
+
 TEST(ContinuousBuffer, SamplingIsUniform) {
   // 10 one-step episodes: half the records are tails, which sample() rejects.
   ContinuousTransitionBuffer buffer(small_config(100));
