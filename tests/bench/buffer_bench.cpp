@@ -1,0 +1,152 @@
+// Continuous-transition buffer: sampling and ingest throughput at the MACT
+// shapes (obs_dim 54, act_dim 2), batch 256. The buffer is filled the way the
+// DDS transitions topic feeds it: 10 agents, 200-step episodes, 50-step chunks.
+// Reports samples/s (items_per_second) and bytes per stored transition. See
+// docs/BENCHMARKS.md ("Buffer").
+
+#include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <random>
+
+#include "learner/continuous_buffer.h"
+#include "learner/mixup.h"
+
+namespace mact::learner {
+namespace {
+
+constexpr int kObsDim = 54;
+constexpr int kActDim = 2;
+constexpr int kBatch = 256;
+constexpr int kAgents = 10;
+constexpr int kEpisodeSteps = 200;
+constexpr int kChunkSteps = 50;
+
+TransitionChunk make_chunk(common::Rng& rng) {
+  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+  TransitionChunk chunk;
+  chunk.obs_dim = kObsDim;
+  chunk.act_dim = kActDim;
+  chunk.obs.resize(kChunkSteps * kObsDim);
+  chunk.actions.resize(kChunkSteps * kActDim);
+  chunk.rewards.resize(kChunkSteps);
+  chunk.terminals.assign(kChunkSteps, 0);
+  chunk.next_obs_last.resize(kObsDim);
+  for (float& x : chunk.obs) x = uniform(rng);
+  for (float& x : chunk.actions) x = uniform(rng);
+  for (float& x : chunk.rewards) x = uniform(rng);
+  for (float& x : chunk.next_obs_last) x = uniform(rng);
+  return chunk;
+}
+
+// Feeds `steps` steps round-robin over the agents; consecutive chunks of an
+// agent continue its segment (obs[0] is set to the previous next_obs_last).
+class Feeder {
+ public:
+  explicit Feeder(common::Rng& rng) : chunk_(make_chunk(rng)) {}
+
+  void feed(ContinuousTransitionBuffer& buffer, std::int64_t chunks) {
+    for (std::int64_t c = 0; c < chunks; ++c) {
+      const auto agent = static_cast<std::uint32_t>(count_ % kAgents);
+      const std::int64_t round = count_ / kAgents;
+      const auto chunk_in_episode = static_cast<std::uint32_t>(round % (kEpisodeSteps / kChunkSteps));
+      chunk_.agent_id = agent;
+      chunk_.episode_id = static_cast<std::uint64_t>(round / (kEpisodeSteps / kChunkSteps));
+      chunk_.first_step = chunk_in_episode * kChunkSteps;
+      chunk_.truncated = chunk_in_episode + 1 == kEpisodeSteps / kChunkSteps;
+      // Same values each time: continuation needs obs[0] == previous next_obs_last.
+      std::copy(chunk_.next_obs_last.begin(), chunk_.next_obs_last.end(), chunk_.obs.begin());
+      buffer.add_chunk(chunk_);
+      ++count_;
+    }
+  }
+
+ private:
+  TransitionChunk chunk_;
+  std::int64_t count_ = 0;
+};
+
+ContinuousTransitionBuffer& filled_buffer(std::int64_t capacity) {
+  static ContinuousTransitionBuffer* buffer = nullptr;
+  static std::int64_t built_capacity = 0;
+  if (buffer == nullptr || built_capacity != capacity) {
+    delete buffer;
+    ContinuousBufferConfig config;
+    config.capacity = capacity;
+    config.obs_dim = kObsDim;
+    config.act_dim = kActDim;
+    buffer = new ContinuousTransitionBuffer(config);
+    built_capacity = capacity;
+    common::Rng rng(1);
+    Feeder feeder(rng);
+    feeder.feed(*buffer, 2 * capacity / kChunkSteps);  // full, and wrapped once
+  }
+  return *buffer;
+}
+
+void report(benchmark::State& state, const ContinuousTransitionBuffer& buffer) {
+  state.SetItemsProcessed(state.iterations() * kBatch);
+  state.counters["bytes_per_transition"] = buffer.bytes_per_transition();
+  state.counters["MB_reserved"] = static_cast<double>(buffer.bytes_reserved()) / 1e6;
+}
+
+void BM_SamplePairs(benchmark::State& state) {
+  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  common::Rng rng(2);
+  TransitionBatch t;
+  TransitionBatch t1;
+  for (auto _ : state) {
+    buffer.sample_pairs(kBatch, rng, t, t1);
+    benchmark::DoNotOptimize(t.obs.data());
+    benchmark::DoNotOptimize(t1.obs.data());
+  }
+  report(state, buffer);
+}
+BENCHMARK(BM_SamplePairs)->Arg(100'000)->Arg(1'000'000);
+
+void BM_SamplePairsAndMix(benchmark::State& state) {
+  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  common::Rng rng(3);
+  TransitionBatch t;
+  TransitionBatch t1;
+  TransitionBatch mixed;
+  for (auto _ : state) {
+    buffer.sample_pairs(kBatch, rng, t, t1);
+    mix(t, t1, 0.5f, rng, mixed);
+    benchmark::DoNotOptimize(mixed.obs.data());
+  }
+  report(state, buffer);
+}
+BENCHMARK(BM_SamplePairsAndMix)->Arg(1'000'000);
+
+void BM_Sample(benchmark::State& state) {
+  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  common::Rng rng(4);
+  TransitionBatch t;
+  for (auto _ : state) {
+    buffer.sample(kBatch, rng, t);
+    benchmark::DoNotOptimize(t.obs.data());
+  }
+  report(state, buffer);
+}
+BENCHMARK(BM_Sample)->Arg(1'000'000);
+
+void BM_AddChunk(benchmark::State& state) {
+  ContinuousBufferConfig config;
+  config.capacity = 100'000;
+  config.obs_dim = kObsDim;
+  config.act_dim = kActDim;
+  ContinuousTransitionBuffer buffer(config);
+  common::Rng rng(5);
+  Feeder feeder(rng);
+  feeder.feed(buffer, config.capacity / kChunkSteps);  // steady state: evicting
+  for (auto _ : state) feeder.feed(buffer, 1);
+  state.SetItemsProcessed(state.iterations() * kChunkSteps);  // steps/s
+  state.counters["dropped"] = static_cast<double>(buffer.counters().dropped_total());
+}
+BENCHMARK(BM_AddChunk);
+
+}  // namespace
+}  // namespace mact::learner
+
+BENCHMARK_MAIN();
