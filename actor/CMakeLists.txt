@@ -2,3 +2,11 @@
 # actor process itself is added by its issue.
 add_executable(mact_simulate simulate_main.cpp)
 target_link_libraries(mact_simulate PRIVATE mact::sim CLI11::CLI11 mact_warnings)
+
+# mact_actor: rollout-side library (no DDS): the evaluation protocol.
+add_library(mact_actor
+  evaluation.cpp
+)
+add_library(mact::actor ALIAS mact_actor)
+target_include_directories(mact_actor PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mact_actor PUBLIC mact::sim mact::nn PRIVATE mact_warnings)

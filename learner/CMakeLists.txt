@@ -10,3 +10,14 @@ add_library(mact_learner
 add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn PRIVATE mact_warnings)
+
+# In-process trainer: simulator + learner + discriminator in one process.
+add_library(mact_local_trainer
+  local_trainer.cpp
+)
+add_library(mact::local_trainer ALIAS mact_local_trainer)
+target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor
+  mact::sim spdlog::spdlog PRIVATE mact_warnings)
+
+add_executable(mact_train train_main.cpp)
+target_link_libraries(mact_train PRIVATE mact::local_trainer CLI11::CLI11 mact_warnings)

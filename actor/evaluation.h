@@ -1,0 +1,70 @@
+#pragma once
+/// The evaluation protocol (DESIGN.md, "Evaluation protocol"): a deterministic
+/// policy on a fixed list of evaluation seeds that training never uses, in
+/// stop mode (an arrived agent stops and stays as an obstacle), with the
+/// paper's per-episode metrics. Learning curves, tables and the gateway's
+/// checks all use this one definition.
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include "common/policy/policy.h"
+#include "common/sim/metrics.h"
+#include "common/sim/scenario_config.h"
+
+namespace mact::actor {
+
+/// Base of the evaluation seed list; training seeds are derived from the run
+/// seed with common::derive_seed and never take these values in practice.
+inline constexpr std::uint64_t kEvaluationSeedBase = 0xE7A1'0000'0000'0000ULL;
+
+/// The first `count` evaluation seeds (count >= 0).
+std::vector<std::uint64_t> evaluation_seeds(int count);
+
+/// Means over episodes (each episode's per-agent means first, as the tables do).
+struct EvaluationSummary {
+  int episodes = 0;
+  double success_rate = 0.0;         ///< share of episodes where every agent arrived
+  double danger_rate = 0.0;          ///< mean of per-episode danger-state rates
+  double collisions = 0.0;           ///< mean entries into a danger state per episode
+  double mean_return = 0.0;          ///< mean episode return per agent
+  double extra_distance = 0.0;       ///< mean over arrived agents, metres
+  double extra_steps = 0.0;          ///< mean over arrived agents
+  double path_length = 0.0;          ///< mean over agents, metres
+  double arrived_share = 0.0;        ///< share of agents that arrived
+  double last_arrival_time = 0.0;    ///< mean over successful episodes, seconds
+};
+
+struct EvaluationResult {
+  std::vector<std::uint64_t> seeds;
+  std::vector<common::EpisodeMetrics> episodes;  ///< one per seed, same order
+  EvaluationSummary summary;
+};
+
+/// Records one episode's trajectory (positions per step) for plots.
+struct Trajectory {
+  std::uint64_t seed = 0;
+  int num_agents = 0;
+  /// positions[t * num_agents + i] = agent i after step t (t = 0 is the start).
+  std::vector<double> x;
+  std::vector<double> y;
+};
+
+/// Runs `policy` on one episode per seed, `max_parallel` arenas at a time
+/// (their observations go through the policy as one batch). The scenario is
+/// used as given, except that arrival_mode is forced to stop.
+/// `on_episode` (optional) is called after each finished episode.
+EvaluationResult evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
+                          std::span<const std::uint64_t> seeds, int max_parallel = 16,
+                          const std::function<void(const common::EpisodeMetrics&)>& on_episode = {});
+
+/// Runs one episode and returns its trajectory (and metrics through `metrics`).
+Trajectory record_trajectory(const common::ScenarioConfig& scenario, common::Policy& policy,
+                             std::uint64_t seed, common::EpisodeMetrics* metrics = nullptr);
+
+/// Summary of a list of episodes.
+EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes);
+
+}  // namespace mact::actor

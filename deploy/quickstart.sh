@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The main job: install, build, run the simulator once with a go-to-goal
+# controller, then train MACT on the 10-agent scenario in one process and
+# evaluate it (curve + final evaluation in runs/quickstart/).
+# Extra arguments go to mact_train (e.g. --env-steps 50000 --seed 2).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash deploy/setup.sh
+bash deploy/build.sh
+BUILD_DIR=${MACT_BUILD_DIR:-build}
+echo "== simulator: go-to-goal controller, 10 agents, 5 episodes"
+"$BUILD_DIR/actor/mact_simulate" --config deploy/configs/scenario_10.yaml --episodes 5
+echo "== training MACT (deploy/configs/train_10.yaml); Ctrl-C stops early and still writes results"
+"$BUILD_DIR/learner/mact_train" --config deploy/configs/train_10.yaml --out runs/quickstart "$@"
+deploy/plot_curves.sh runs/quickstart/curve_success.png success_rate "mact=runs/quickstart/curve.csv"
+echo "== done: runs/quickstart/curve.csv, policy.bin, checkpoint.bin, curve_success.png"

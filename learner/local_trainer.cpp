@@ -1,0 +1,348 @@
+#include "learner/local_trainer.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <random>
+
+#include "actor/evaluation.h"
+#include "common/check.h"
+#include "common/policy/learned_policy.h"
+#include "common/sim/arena_batch.h"
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+#include "learner/continuous_buffer.h"
+
+namespace mact::learner {
+
+const char* to_string(Algorithm algorithm) {
+  return algorithm == Algorithm::kSac ? "sac" : "mact";
+}
+
+Algorithm parse_algorithm(const std::string& text, const std::string& field) {
+  if (text == "sac") return Algorithm::kSac;
+  if (text == "mact") return Algorithm::kMact;
+  throw common::ConfigError(field + " = '" + text + "': must be sac or mact");
+}
+
+void TrainerConfig::validate() const {
+  const std::string c = "trainer";
+  scenario.validate();
+  common::require(env_steps > 0, c, "env_steps", static_cast<double>(env_steps), "> 0");
+  common::require(num_arenas >= 1 && num_arenas <= 1024, c, "num_arenas", num_arenas, "in [1, 1024]");
+  common::require(warmup_env_steps >= 0, c, "warmup_env_steps", static_cast<double>(warmup_env_steps), ">= 0");
+  common::require_positive(c, "updates_per_env_step", updates_per_env_step);
+  common::require(learning_starts >= sac.batch_size, c, "learning_starts",
+                  static_cast<double>(learning_starts), ">= sac.batch_size");
+  common::require(eval_every > 0, c, "eval_every", static_cast<double>(eval_every), "> 0");
+  common::require(eval_episodes >= 1, c, "eval_episodes", eval_episodes, ">= 1");
+  common::require(buffer_capacity >= learning_starts, c, "buffer_capacity",
+                  static_cast<double>(buffer_capacity), ">= learning_starts");
+  common::require(discriminator_every >= 1, c, "discriminator_every", discriminator_every, ">= 1");
+  common::require_positive(c, "progress_seconds", progress_seconds);
+  common::require(!output_dir.empty(), c, "output_dir", 0, "a non-empty path");
+  sac.validate();
+  mixup.validate();
+  energy.validate();
+  beta_solver.validate();
+}
+
+TrainerConfig load_trainer_config(const std::string& path) {
+  TrainerConfig config;
+  const YAML::Node root = common::load_yaml_file(path);
+  common::FieldReader reader(root, path);
+  std::string algorithm = to_string(config.algorithm);
+  reader.read("algorithm", algorithm);
+  config.algorithm = parse_algorithm(algorithm, path + ".algorithm");
+  reader.read("scenario", config.scenario_path);
+  reader.read("seed", config.seed);
+  reader.read("env_steps", config.env_steps);
+  reader.read("num_arenas", config.num_arenas);
+  reader.read("warmup_env_steps", config.warmup_env_steps);
+  reader.read("updates_per_env_step", config.updates_per_env_step);
+  reader.read("learning_starts", config.learning_starts);
+  reader.read("eval_every", config.eval_every);
+  reader.read("eval_episodes", config.eval_episodes);
+  reader.read("buffer_capacity", config.buffer_capacity);
+  reader.read("discriminator_every", config.discriminator_every);
+  reader.read("progress_seconds", config.progress_seconds);
+  reader.read("output_dir", config.output_dir);
+
+  common::FieldReader sac = reader.child("sac");
+  sac.read("hidden_sizes", config.sac.hidden_sizes);
+  sac.read("actor_learning_rate", config.sac.actor_learning_rate);
+  sac.read("critic_learning_rate", config.sac.critic_learning_rate);
+  sac.read("alpha_learning_rate", config.sac.alpha_learning_rate);
+  sac.read("gamma", config.sac.gamma);
+  sac.read("tau", config.sac.tau);
+  sac.read("batch_size", config.sac.batch_size);
+  sac.read("initial_alpha", config.sac.initial_alpha);
+  if (sac.has("target_entropy")) {
+    float target = 0;
+    sac.read("target_entropy", target);
+    config.sac.target_entropy = target;
+  }
+  sac.finish();
+
+  common::FieldReader mixup = reader.child("mixup");
+  mixup.read("enabled", config.mixup.enabled);
+  mixup.read("initial_beta", config.mixup.initial_beta);
+  mixup.read("adapt_beta", config.mixup.adapt_beta);
+  mixup.finish();
+
+  common::FieldReader energy = reader.child("energy_model");
+  energy.read("hidden_sizes", config.energy.hidden_sizes);
+  energy.read("learning_rate", config.energy.learning_rate);
+  energy.read("batch_size", config.energy.batch_size);
+  energy.read("normalize_targets", config.energy.normalize_targets);
+  energy.finish();
+  common::FieldReader beta = reader.child("beta_solver");
+  beta.read("tolerance", config.beta_solver.tolerance);
+  beta.read("beta_min", config.beta_solver.beta_min);
+  beta.read("learning_rate", config.beta_solver.learning_rate);
+  beta.read("max_log_step", config.beta_solver.max_log_step);
+  beta.finish();
+
+  reader.finish();
+  config.scenario = common::load_scenario_config(config.scenario_path);
+  config.validate();
+  return config;
+}
+
+struct LocalTrainer::Impl {
+  explicit Impl(const TrainerConfig& c)
+      : config(c),
+        arenas(c.scenario, c.num_arenas, common::derive_seed(c.seed, 1)),
+        obs_dim(arenas.obs_dim()),
+        sac(obs_dim, common::Arena::kActionDim, with_hash(c.sac, arenas.arena(0).obs_spec().hash()),
+            common::derive_seed(c.seed, 2)),
+        buffer(buffer_config(c, obs_dim)),
+        energy_rng(common::derive_seed(c.seed, 3)),
+        energy_model(c.energy, obs_dim, common::Arena::kActionDim, energy_rng),
+        beta_solver(solver_config(c)),
+        rng(common::derive_seed(c.seed, 4)) {
+    beta = c.algorithm == Algorithm::kMact ? c.mixup.mix_beta(c.mixup.initial_beta) : 0.0f;
+  }
+
+  // mixup.initial_beta is the one source of the starting beta.
+  static discriminator::BetaSolverConfig solver_config(const TrainerConfig& c) {
+    discriminator::BetaSolverConfig solver = c.beta_solver;
+    solver.initial_beta = std::max(c.mixup.initial_beta, solver.beta_min);
+    return solver;
+  }
+
+  static SacConfig with_hash(SacConfig sac_config, std::uint64_t hash) {
+    sac_config.obs_spec_hash = hash;
+    return sac_config;
+  }
+  static ContinuousBufferConfig buffer_config(const TrainerConfig& c, int dim) {
+    ContinuousBufferConfig b;
+    b.capacity = c.buffer_capacity;
+    b.obs_dim = dim;
+    b.act_dim = common::Arena::kActionDim;
+    return b;
+  }
+
+  bool use_mixup() const { return config.algorithm == Algorithm::kMact && config.mixup.enabled; }
+
+  void train_step() {
+    const int batch = config.sac.batch_size;
+    if (use_mixup() && beta > 0.0f) {
+      buffer.sample_with_successor(batch, rng, batch_t, batch_t1);
+      mix(batch_t, batch_t1, beta, rng, mixed);
+      last_stats = sac.update(mixed);
+    } else {
+      buffer.sample(batch, rng, batch_t);
+      last_stats = sac.update(batch_t);
+    }
+    ++updates;
+    if (use_mixup() && config.mixup.adapt_beta && updates % config.discriminator_every == 0) {
+      buffer.sample_pairs(batch, rng, disc_t, disc_t1);
+      energy_model.train_step(disc_t);
+      last_energy = energy_model.estimate_energy(disc_t, disc_t1, beta_solver.beta(), rng);
+      beta = beta_solver.update(last_energy);
+    }
+  }
+
+  TrainerConfig config;
+  common::ArenaBatch arenas;
+  int obs_dim;
+  Sac sac;
+  ContinuousTransitionBuffer buffer;
+  common::Rng energy_rng;
+  discriminator::EnergyModel energy_model;
+  discriminator::BetaSolver beta_solver;
+  common::Rng rng;
+  float beta = 0.0f;
+  float last_energy = 0.0f;
+  std::int64_t updates = 0;
+  SacStats last_stats;
+  TransitionBatch batch_t, batch_t1, mixed, disc_t, disc_t1;
+};
+
+LocalTrainer::LocalTrainer(const TrainerConfig& config) : config_(config) {
+  config_.validate();
+  impl_ = new Impl(config_);
+}
+
+LocalTrainer::~LocalTrainer() { delete impl_; }
+
+const Sac& LocalTrainer::sac() const { return impl_->sac; }
+
+void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
+  Impl& m = *impl_;
+  namespace fs = std::filesystem;
+  fs::create_directories(config_.output_dir);
+  const std::string curve_path = config_.output_dir + "/curve.csv";
+  std::ofstream curve(curve_path);
+  if (!curve) throw common::ConfigError(curve_path + ": cannot open for writing");
+  curve << "env_steps,wall_seconds,updates,eval_return,success_rate,danger_rate,collisions,"
+           "extra_distance,extra_steps,arrived_share,beta,energy,alpha,train_success_rate,"
+           "train_episodes\n";
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+  const int num_arenas = m.arenas.num_arenas();
+  const int n = m.arenas.arena(0).num_agents();
+  const int total = m.arenas.total_agents();
+  const int obs_dim = m.obs_dim;
+  const auto eval_seeds = actor::evaluation_seeds(config_.eval_episodes);
+  common::GaussianMeanPolicy eval_policy(m.sac.policy(), to_string(config_.algorithm));
+
+  std::vector<std::uint64_t> episode_id(static_cast<std::size_t>(num_arenas));
+  std::vector<std::uint64_t> episodes_started(static_cast<std::size_t>(num_arenas), 1);
+  for (int k = 0; k < num_arenas; ++k) episode_id[static_cast<std::size_t>(k)] = static_cast<std::uint64_t>(k) << 32;
+
+  common::RowMatrix obs(total, obs_dim);
+  common::RowMatrix actions(total, common::Arena::kActionDim);
+  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+  common::PolicyWorkspace policy_ws;
+
+  std::int64_t env_steps = 0;
+  std::int64_t next_eval = 0;
+  double update_credit = 0.0;
+  int train_episodes = 0;
+  int train_successes = 0;
+  double last_progress = 0.0;
+  std::int64_t last_progress_steps = 0;
+  std::int64_t last_progress_updates = 0;
+  CurvePoint last_point;
+
+  auto evaluate_now = [&] {
+    const double t_eval = seconds();
+    const actor::EvaluationResult eval =
+        actor::evaluate(config_.scenario, eval_policy, eval_seeds, 16);
+    CurvePoint p;
+    p.env_steps = env_steps;
+    p.wall_seconds = seconds();
+    p.updates = m.updates;
+    p.eval_return = eval.summary.mean_return;
+    p.success_rate = eval.summary.success_rate;
+    p.danger_rate = eval.summary.danger_rate;
+    p.collisions = eval.summary.collisions;
+    p.extra_distance = eval.summary.extra_distance;
+    p.extra_steps = eval.summary.extra_steps;
+    p.arrived_share = eval.summary.arrived_share;
+    p.beta = config_.algorithm == Algorithm::kMact ? m.beta : 0.0;
+    p.energy = m.last_energy;
+    p.alpha = m.sac.alpha();
+    p.train_episodes = train_episodes;
+    p.train_success_rate = train_episodes > 0 ? static_cast<double>(train_successes) / train_episodes : 0.0;
+    train_episodes = 0;
+    train_successes = 0;
+    curve << p.env_steps << ',' << p.wall_seconds << ',' << p.updates << ',' << p.eval_return << ','
+          << p.success_rate << ',' << p.danger_rate << ',' << p.collisions << ',' << p.extra_distance
+          << ',' << p.extra_steps << ',' << p.arrived_share << ',' << p.beta << ',' << p.energy << ','
+          << p.alpha << ',' << p.train_success_rate << ',' << p.train_episodes << '\n';
+    curve.flush();
+    spdlog::info("eval @ {} env steps ({:.0f} s, eval {:.1f} s): success {:.0f}%  arrived {:.0f}%  "
+                 "danger {:.2f}%  return {:.2f}  beta {:.3f}",
+                 p.env_steps, p.wall_seconds, p.wall_seconds - t_eval, 100 * p.success_rate,
+                 100 * p.arrived_share, 100 * p.danger_rate, p.eval_return, p.beta);
+    last_point = p;
+    if (on_point) on_point(p);
+  };
+
+  spdlog::info("training {} on {} agents x {} arenas, obs dim {}, budget {} env steps, seed {}",
+               to_string(config_.algorithm), n, num_arenas, obs_dim, config_.env_steps, config_.seed);
+
+  while (env_steps < config_.env_steps && !stop_requested_.load()) {
+    if (env_steps >= next_eval) {
+      evaluate_now();
+      next_eval += config_.eval_every;
+    }
+    std::copy_n(m.arenas.observations(), obs.size(), obs.data());
+    if (env_steps < config_.warmup_env_steps) {
+      for (int r = 0; r < actions.rows(); ++r)
+        for (int c = 0; c < actions.cols(); ++c) actions(r, c) = uniform(m.rng);
+    } else {
+      m.sac.policy().act_sample(obs, m.rng, actions, policy_ws);
+    }
+    m.arenas.step(actions.data());
+    const float* next_obs = m.arenas.observations();
+    for (int k = 0; k < num_arenas; ++k) {
+      common::Arena& arena = m.arenas.arena(k);
+      const common::StepResult& step = arena.last_step();
+      const int offset = m.arenas.agent_offset(k);
+      const bool arena_done = arena.done();
+      const auto t = static_cast<std::uint32_t>(arena.step_count() - 1);
+      for (int i = 0; i < n; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        if (!step.active_before[u]) continue;
+        const int row = offset + i;
+        const bool terminal = step.terminal[u] != 0;
+        const bool episode_end = terminal || step.truncated[u] != 0 || arena_done;
+        m.buffer.add_step(0, static_cast<std::uint32_t>(row), episode_id[static_cast<std::size_t>(k)], t,
+                          {obs.data() + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
+                          {actions.data() + static_cast<std::ptrdiff_t>(row) * 2, 2}, step.reward[u], terminal,
+                          {next_obs + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
+                          episode_end);
+      }
+    }
+    env_steps += num_arenas;
+    for (int k = 0; k < num_arenas; ++k) {
+      common::Arena& arena = m.arenas.arena(k);
+      if (!arena.done()) continue;
+      const common::EpisodeMetrics metrics = arena.metrics();
+      ++train_episodes;
+      train_successes += metrics.success ? 1 : 0;
+      const auto ku = static_cast<std::size_t>(k);
+      ++episode_id[ku];
+      m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku), episodes_started[ku]++));
+    }
+    if (m.buffer.size() >= config_.learning_starts) {
+      update_credit += config_.updates_per_env_step * num_arenas;
+      while (update_credit >= 1.0) {
+        m.train_step();
+        update_credit -= 1.0;
+      }
+    }
+    const double now = seconds();
+    if (now - last_progress >= config_.progress_seconds) {
+      const double dt = now - last_progress;
+      spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  "
+                   "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.4f}",
+                   env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
+                   static_cast<double>(env_steps - last_progress_steps) / dt,
+                   static_cast<double>(m.updates - last_progress_updates) / dt, m.buffer.size(),
+                   m.last_stats.mean_q, m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
+      last_progress = now;
+      last_progress_steps = env_steps;
+      last_progress_updates = m.updates;
+    }
+  }
+  evaluate_now();
+  m.sac.policy().save(config_.output_dir + "/policy.bin");
+  m.sac.save_checkpoint(config_.output_dir + "/checkpoint.bin");
+  spdlog::info("done: {} env steps, {} updates, {:.0f} s; wrote {}/curve.csv, policy.bin, checkpoint.bin",
+               env_steps, m.updates, seconds(), config_.output_dir);
+}
+
+}  // namespace mact::learner

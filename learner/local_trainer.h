@@ -1,0 +1,111 @@
+#pragma once
+/// The in-process trainer: simulator (many arenas) + learner (continuous-
+/// transition buffer, SAC, mixup) + discriminator (energy model, beta solver)
+/// in one process, one thread. The distributed service splits exactly these
+/// parts into the actor, learner and discriminator processes.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "common/sim/scenario_config.h"
+#include "discriminator/beta_solver.h"
+#include "discriminator/energy_model.h"
+#include "learner/mixup.h"
+#include "learner/sac.h"
+
+namespace mact::learner {
+
+enum class Algorithm { kSac, kMact };
+const char* to_string(Algorithm algorithm);
+/// "sac" / "mact"; throws ConfigError naming `field` otherwise.
+Algorithm parse_algorithm(const std::string& text, const std::string& field);
+
+struct TrainerConfig {
+  /// sac: plain SAC with parameter sharing; mact: SAC + continuous transitions.
+  Algorithm algorithm = Algorithm::kMact;
+  /// Path of the scenario YAML (relative to the working directory).
+  std::string scenario_path = "deploy/configs/scenario_10.yaml";
+  /// The scenario itself (loaded from scenario_path by load_trainer_config).
+  common::ScenarioConfig scenario;
+  /// Run seed: network init, exploration, training episodes. Evaluation seeds
+  /// are a fixed list independent of it (actor/evaluation.h).
+  std::uint64_t seed = 1;
+  /// Budget of env steps (one step of one arena = num_agents transitions), > 0.
+  std::int64_t env_steps = 200'000;
+  /// Arenas stepped together; their agents share one batched inference, >= 1.
+  int num_arenas = 4;
+  /// Uniform random actions for the first env steps, >= 0.
+  std::int64_t warmup_env_steps = 2'000;
+  /// SAC gradient steps per env step (fractions accumulate), > 0.
+  double updates_per_env_step = 0.25;
+  /// Do not update before the buffer holds this many transitions, >= batch.
+  std::int64_t learning_starts = 5'000;
+  /// Evaluate every this many env steps (and at the end), > 0.
+  std::int64_t eval_every = 10'000;
+  /// Episodes (evaluation seeds) per evaluation, >= 1.
+  int eval_episodes = 20;
+  /// Transition capacity of the continuous buffer, > 0.
+  std::int64_t buffer_capacity = 1'000'000;
+  /// Discriminator: train the energy model and step beta every this many SAC updates, >= 1.
+  int discriminator_every = 4;
+  /// Print a progress line every this many seconds, > 0.
+  double progress_seconds = 10.0;
+  /// Output folder: curve.csv, policy.bin, checkpoint.bin, config.yaml.
+  std::string output_dir = "runs/latest";
+
+  SacConfig sac;
+  MixupConfig mixup;
+  discriminator::EnergyModelConfig energy;
+  discriminator::BetaSolverConfig beta_solver;
+
+  /// Throws ConfigError naming the first bad field.
+  void validate() const;
+};
+
+/// Reads a trainer YAML strictly (unknown keys throw ConfigError naming them),
+/// loads the scenario it names and validates everything.
+TrainerConfig load_trainer_config(const std::string& path);
+
+/// One row of the learning curve (curve.csv).
+struct CurvePoint {
+  std::int64_t env_steps = 0;
+  double wall_seconds = 0;
+  std::int64_t updates = 0;
+  double eval_return = 0;    ///< mean episode return per agent on the evaluation seeds
+  double success_rate = 0;   ///< share of evaluation episodes where every agent arrived
+  double danger_rate = 0;
+  double collisions = 0;
+  double extra_distance = 0;
+  double extra_steps = 0;
+  double arrived_share = 0;
+  double beta = 0;           ///< 0 for plain SAC
+  double energy = 0;         ///< last measured E[energy]
+  double alpha = 0;
+  double train_success_rate = 0;  ///< over training episodes since the previous point
+  double train_episodes = 0;
+};
+
+class LocalTrainer {
+ public:
+  explicit LocalTrainer(const TrainerConfig& config);
+  ~LocalTrainer();
+
+  /// Runs to the env-step budget or until stop(). Writes the curve, policy and
+  /// checkpoint into config.output_dir. `on_point` sees each curve row.
+  void run(const std::function<void(const CurvePoint&)>& on_point = {});
+  /// Thread- and signal-safe: ends run() after the current step (with a final
+  /// evaluation and checkpoint).
+  void stop() { stop_requested_.store(true); }
+
+  const Sac& sac() const;
+
+ private:
+  struct Impl;
+  TrainerConfig config_;
+  std::atomic<bool> stop_requested_{false};
+  Impl* impl_;
+};
+
+}  // namespace mact::learner
