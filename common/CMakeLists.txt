@@ -11,7 +11,8 @@ target_link_libraries(mact_util PUBLIC yaml-cpp spdlog::spdlog PRIVATE mact_warn
 add_subdirectory(sim)
 add_subdirectory(nn)
 add_subdirectory(dds)
+add_subdirectory(baselines)
 
 add_library(mact_common INTERFACE)
 add_library(mact::common ALIAS mact_common)
-target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds)
+target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds mact::baselines)

@@ -2,3 +2,4 @@ mact_add_test(NAME util_config_test SOURCES util/config_test.cpp LIBS mact::util
 add_subdirectory(sim)
 add_subdirectory(nn)
 add_subdirectory(dds)
+add_subdirectory(baselines)
