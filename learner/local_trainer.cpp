@@ -60,6 +60,9 @@ TrainerConfig load_trainer_config(const std::string& path) {
   reader.read("algorithm", algorithm);
   config.algorithm = parse_algorithm(algorithm, path + ".algorithm");
   reader.read("scenario", config.scenario_path);
+  std::string arrival_mode = common::to_string(config.train_arrival_mode);
+  reader.read("train_arrival_mode", arrival_mode);
+  config.train_arrival_mode = common::parse_arrival_mode(arrival_mode, path + ".train_arrival_mode");
   reader.read("seed", config.seed);
   reader.read("env_steps", config.env_steps);
   reader.read("num_arenas", config.num_arenas);
@@ -117,7 +120,7 @@ TrainerConfig load_trainer_config(const std::string& path) {
 struct LocalTrainer::Impl {
   explicit Impl(const TrainerConfig& c)
       : config(c),
-        arenas(c.scenario, c.num_arenas, common::derive_seed(c.seed, 1)),
+        arenas(training_scenario(c), c.num_arenas, common::derive_seed(c.seed, 1)),
         obs_dim(arenas.obs_dim()),
         sac(obs_dim, common::Arena::kActionDim, with_hash(c.sac, arenas.arena(0).obs_spec().hash()),
             common::derive_seed(c.seed, 2)),
@@ -136,6 +139,11 @@ struct LocalTrainer::Impl {
     return solver;
   }
 
+  static common::ScenarioConfig training_scenario(const TrainerConfig& c) {
+    common::ScenarioConfig scenario = c.scenario;
+    scenario.episode.arrival_mode = c.train_arrival_mode;
+    return scenario;
+  }
   static SacConfig with_hash(SacConfig sac_config, std::uint64_t hash) {
     sac_config.obs_spec_hash = hash;
     return sac_config;

@@ -28,7 +28,14 @@ struct TrainerConfig {
   /// Path of the scenario YAML (relative to the working directory).
   std::string scenario_path = "deploy/configs/scenario_10.yaml";
   /// The scenario itself (loaded from scenario_path by load_trainer_config).
+  /// Evaluation uses it as is, in stop mode.
   common::ScenarioConfig scenario;
+  /// Arrival mode of the TRAINING arenas. continue (default): eq. 5 as the
+  /// paper writes it, r_arrival on every step inside the radius and no
+  /// terminal. stop: arrival ends the agent's episode (terminal iff the
+  /// scenario's arrival_terminal). Measured in docs/RESULTS.md: with stop +
+  /// terminal, SAC's deterministic policy learns to park 7-8 cm short.
+  common::ArrivalMode train_arrival_mode = common::ArrivalMode::kContinue;
   /// Run seed: network init, exploration, training episodes. Evaluation seeds
   /// are a fixed list independent of it (actor/evaluation.h).
   std::uint64_t seed = 1;

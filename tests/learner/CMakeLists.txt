@@ -6,3 +6,6 @@ mact_add_test(NAME learner_mixup_test SOURCES mixup_test.cpp
   LIBS mact::learner LABEL unit TIMEOUT 120)
 # SAC
 mact_add_test(NAME learner_sac_test SOURCES sac_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
+# In-process trainer end to end (label learning: part of the default test set, minutes)
+mact_add_test(NAME learner_sac_learns_test SOURCES sac_learns_test.cpp
+  LIBS mact::local_trainer LABEL learning TIMEOUT 600)
