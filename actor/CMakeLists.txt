@@ -6,7 +6,13 @@ target_link_libraries(mact_simulate PRIVATE mact::sim CLI11::CLI11 mact_warnings
 # mact_actor: rollout-side library (no DDS): the evaluation protocol.
 add_library(mact_actor
   evaluation.cpp
+  evaluation_report.cpp
 )
 add_library(mact::actor ALIAS mact_actor)
 target_include_directories(mact_actor PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mact_actor PUBLIC mact::sim mact::nn PRIVATE mact_warnings)
+
+# mact_evaluate: APF / ORCA / go-to-goal / learned policies through the
+# evaluation protocol; comparison tables and trajectory plots.
+add_executable(mact_evaluate evaluate_main.cpp)
+target_link_libraries(mact_evaluate PRIVATE mact::actor mact::baselines CLI11::CLI11 mact_warnings)
