@@ -76,6 +76,13 @@ BuiltPolicy build_policy(const PolicySpec& spec, const mact::common::ScenarioCon
   return built;
 }
 
+// Made only once there is something to write, so a bad --policy leaves no folder.
+void make_output_dir(const std::string& out_dir) {
+  std::error_code error;
+  std::filesystem::create_directories(out_dir, error);
+  if (error) throw ConfigError("--out " + out_dir + ": " + error.message());
+}
+
 std::string scenario_name(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
@@ -139,9 +146,6 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
   const mact::common::BaselinesConfig baselines =
       baselines_path.empty() ? mact::common::BaselinesConfig{}
                              : mact::common::load_baselines_config(baselines_path);
-  std::error_code error;
-  std::filesystem::create_directories(out_dir, error);
-  if (error) throw ConfigError("--out " + out_dir + ": " + error.message());
 
   const std::vector<std::uint64_t> seeds = mact::actor::evaluation_seeds(episodes);
   std::vector<mact::actor::ScenarioEvaluation> evaluations;
@@ -164,6 +168,7 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
       evaluation.policies.push_back(std::move(result));
     }
     if (trajectory_index) {
+      make_output_dir(out_dir);
       write_trajectories(out_dir, evaluation.scenario, scenario, specs, baselines, *trajectory_index);
     }
     evaluations.push_back(std::move(evaluation));
@@ -174,6 +179,7 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
   std::printf("\n%s", mact::actor::format_table(rows).c_str());
   std::printf("evaluation seeds: the first %d of actor::evaluation_seeds (base 0x%llx); total %.1f s\n",
               episodes, static_cast<unsigned long long>(mact::actor::kEvaluationSeedBase), total);
+  make_output_dir(out_dir);
   mact::actor::write_text_file(out_dir + "/results.csv", mact::actor::format_csv(rows));
   mact::actor::write_text_file(out_dir + "/results.json", mact::actor::format_json(rows));
   mact::actor::write_text_file(out_dir + "/results.md", mact::actor::format_markdown(rows));
