@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# The learning experiments of docs/RESULTS.md: SAC vs MACT on the 5- and
+# 10-agent scenarios, several seeds, same env-step budget; then curves (PNG)
+# and a summary table. Runs `jobs` trainings at once (one core each).
+#
+#   deploy/run_learning.sh [--seeds "1 2 3"] [--agents "5 10"] [--algorithms "sac mact"]
+#                          [--env-steps N] [--jobs 2] [--out runs/learning]
+#
+# Each run: build/learner/mact_train -c deploy/configs/train_<agents>.yaml
+#           -a <algorithm> -s <seed> -n <env-steps> -o <out>/<agents>_<algorithm>_s<seed>
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seeds="1 2 3"; agents="5 10"; algorithms="sac mact"; env_steps=""; jobs=2; out=runs/learning
+while [ "$#" -gt 0 ]; do
+  case "$1" in
+    --seeds) seeds=$2; shift 2 ;;
+    --agents) agents=$2; shift 2 ;;
+    --algorithms) algorithms=$2; shift 2 ;;
+    --env-steps) env_steps=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "run_learning: unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+BUILD_DIR=${MACT_BUILD_DIR:-build}
+[ -x "$BUILD_DIR/learner/mact_train" ] || bash deploy/build.sh
+mkdir -p "$out"
+list="$out/jobs.txt"; : > "$list"
+for n in $agents; do for a in $algorithms; do for s in $seeds; do
+  echo "$n $a $s" >> "$list"
+done; done; done
+echo "run_learning: $(wc -l < "$list") runs, $jobs at a time, logs in $out/*.log"
+export BUILD_DIR out env_steps
+# shellcheck disable=SC2016
+xargs -P "$jobs" -L 1 bash -c '
+  n=$0; a=$1; s=$2; dir="$out/${n}_${a}_s${s}"
+  extra=(); [ -n "$env_steps" ] && extra=(-n "$env_steps")
+  "$BUILD_DIR/learner/mact_train" -c "deploy/configs/train_${n}.yaml" -a "$a" -s "$s" "${extra[@]}" -o "$dir" \
+    > "$dir.log" 2>&1 && echo "run_learning: done $dir" || echo "run_learning: FAILED $dir (see $dir.log)"
+' < "$list"
+bash deploy/summarize_learning.sh "$out"

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# Curves and a summary table from the runs of deploy/run_learning.sh.
+#   deploy/summarize_learning.sh runs/learning
+# Writes <dir>/curves_<agents>_<metric>.png and <dir>/summary.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=${1:?usage: summarize_learning.sh RUN_DIR}
+summary="$dir/summary.md"
+{
+  echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+} > "$summary"
+for n in 5 10; do
+  specs=()
+  for a in sac mact; do
+    ls "$dir/${n}_${a}_s"*/curve.csv > /dev/null 2>&1 || continue
+    specs+=("$a=$dir/${n}_${a}_s*/curve.csv")
+    # Final row of each seed's curve; mean over seeds.
+    awk -F, -v n="$n" -v a="$a" '
+      FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+      { last[FILENAME] = $0; s = $col["success_rate"] + 0; if (s > best[FILENAME]) best[FILENAME] = s }
+      END {
+        k = 0
+        for (f in last) { split(last[f], v, ","); k++
+          succ += v[col["success_rate"]]; dang += v[col["danger_rate"]]; ret += v[col["eval_return"]]
+          wall += v[col["wall_seconds"]]; steps += v[col["env_steps"]]; bs += best[f] }
+        printf "| %d | %s | %d | %.1f%% | %.2f%% | %.1f | %.1f%% | %.0f | %.0f |\n", n, a, k,
+          100 * succ / k, 100 * dang / k, ret / k, 100 * bs / k, wall / k, steps / k
+      }' "$dir/${n}_${a}_s"*/curve.csv >> "$summary"
+  done
+  [ "${#specs[@]}" -gt 0 ] || continue
+  for metric in success_rate danger_rate eval_return; do
+    bash deploy/plot_curves.sh "$dir/curves_${n}_${metric}.png" "$metric" "${specs[@]}" > /dev/null
+  done
+  # Env steps at which the seed-mean MACT curve first reaches SAC's final seed-mean success.
+  if ls "$dir/${n}_sac_s"*/curve.csv "$dir/${n}_mact_s"*/curve.csv > /dev/null 2>&1; then
+    mean_curve() { awk -F, 'FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+      { r = FNR - 1; x[r] = $col["env_steps"]; s[r] += $col["success_rate"]; ret[r] += $col["eval_return"]; k[r]++; if (r > m) m = r }
+      END { for (r = 1; r <= m; r++) printf "%s %g %g\n", x[r], s[r] / k[r], ret[r] / k[r] }' "$@"; }
+    mean_curve "$dir/${n}_sac_s"*/curve.csv > "$dir/.sac_$n"
+    mean_curve "$dir/${n}_mact_s"*/curve.csv > "$dir/.mact_$n"
+    read -r sac_steps sac_final sac_return < <(tail -n 1 "$dir/.sac_$n")
+    hit=$(awk -v t="$sac_final" '$2 >= t { print $1; exit }' "$dir/.mact_$n")
+    hit_r=$(awk -v t="$sac_return" '$3 >= t { print $1; exit }' "$dir/.mact_$n")
+    echo "" >> "$summary"
+    echo "$n agents: SAC's final mean success $(awk -v v="$sac_final" 'BEGIN{printf "%.1f%%", 100*v}') at $sac_steps env steps;" \
+      "MACT's mean curve first reaches it at ${hit:-never} env steps" \
+      "$( [ -n "${hit:-}" ] && awk -v h="$hit" -v s="$sac_steps" 'BEGIN{printf "(%.0f%% of SAC'"'"'s steps)", 100*h/s}')," \
+      "and SAC's final return $(printf %.1f "$sac_return") at ${hit_r:-never} env steps" \
+      "$( [ -n "${hit_r:-}" ] && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "(%.0f%%)", 100*h/s}')." >> "$summary"
+    rm -f "$dir/.sac_$n" "$dir/.mact_$n"
+  fi
+done
+echo "summarize_learning: wrote $summary and $dir/curves_*.png"
+cat "$summary"
