@@ -21,3 +21,15 @@ target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminato
 
 add_executable(mact_train train_main.cpp)
 target_link_libraries(mact_train PRIVATE mact::local_trainer CLI11::CLI11 mact_warnings)
+
+# PPO with parameter sharing (baseline of the paper's Table 1): update
+# library + in-process trainer; linked into mact_train (algorithm: ppo).
+add_library(mact_ppo
+  ppo.cpp
+  ppo_trainer.cpp
+)
+add_library(mact::ppo ALIAS mact_ppo)
+target_include_directories(mact_ppo PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mact_ppo PUBLIC mact::local_trainer mact::actor mact::sim mact::nn mact::util
+  spdlog::spdlog PRIVATE mact_warnings)
+target_link_libraries(mact_train PRIVATE mact::ppo)

@@ -9,3 +9,5 @@ mact_add_test(NAME learner_sac_test SOURCES sac_test.cpp LIBS mact::learner LABE
 # In-process trainer end to end (label learning: part of the default test set, minutes)
 mact_add_test(NAME learner_sac_learns_test SOURCES sac_learns_test.cpp
   LIBS mact::local_trainer LABEL learning TIMEOUT 600)
+# PPO: GAE, clipped surrogate, gradient clipping, config errors, toy task (unit)
+mact_add_test(NAME learner_ppo_test SOURCES ppo_test.cpp LIBS mact::ppo LABEL unit TIMEOUT 120)

@@ -1,0 +1,299 @@
+#include "learner/ppo_trainer.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "actor/evaluation.h"
+#include "common/check.h"
+#include "common/policy/learned_policy.h"
+#include "common/sim/arena_batch.h"
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+
+namespace mact::learner {
+
+void PpoTrainerConfig::validate() const {
+  const std::string c = "trainer";
+  scenario.validate();
+  common::require(env_steps > 0, c, "env_steps", static_cast<double>(env_steps), "> 0");
+  common::require(num_arenas >= 1 && num_arenas <= 1024, c, "num_arenas", num_arenas, "in [1, 1024]");
+  common::require(n_steps >= 1 && n_steps <= 100'000, c, "n_steps", n_steps, "in [1, 100000]");
+  common::require(eval_every > 0, c, "eval_every", static_cast<double>(eval_every), "> 0");
+  common::require(eval_episodes >= 1, c, "eval_episodes", eval_episodes, ">= 1");
+  common::require_positive(c, "progress_seconds", progress_seconds);
+  common::require(!output_dir.empty(), c, "output_dir", 0, "a non-empty path");
+  ppo.validate();
+  const double samples = static_cast<double>(n_steps) * num_arenas * scenario.agents.num_agents;
+  common::require(samples >= ppo.minibatch_size, c, "n_steps", n_steps,
+                  "such that n_steps * num_arenas * num_agents >= ppo.minibatch_size (" +
+                      std::to_string(ppo.minibatch_size) + ")");
+}
+
+PpoTrainerConfig load_ppo_trainer_config(const std::string& path) {
+  PpoTrainerConfig config;
+  const YAML::Node root = common::load_yaml_file(path);
+  common::FieldReader reader(root, path);
+  std::string algorithm = "ppo";
+  reader.read("algorithm", algorithm);
+  if (algorithm != "ppo") {
+    throw common::ConfigError(path + ".algorithm = '" + algorithm + "': must be ppo in a PPO config");
+  }
+  reader.read("scenario", config.scenario_path);
+  std::string arrival_mode = common::to_string(config.train_arrival_mode);
+  reader.read("train_arrival_mode", arrival_mode);
+  config.train_arrival_mode = common::parse_arrival_mode(arrival_mode, path + ".train_arrival_mode");
+  reader.read("seed", config.seed);
+  reader.read("env_steps", config.env_steps);
+  reader.read("num_arenas", config.num_arenas);
+  reader.read("n_steps", config.n_steps);
+  reader.read("eval_every", config.eval_every);
+  reader.read("eval_episodes", config.eval_episodes);
+  reader.read("progress_seconds", config.progress_seconds);
+  reader.read("output_dir", config.output_dir);
+
+  common::FieldReader ppo = reader.child("ppo");
+  ppo.read("hidden_sizes", config.ppo.hidden_sizes);
+  ppo.read("value_hidden_sizes", config.ppo.value_hidden_sizes);
+  ppo.read("learning_rate", config.ppo.learning_rate);
+  ppo.read("gamma", config.ppo.gamma);
+  ppo.read("gae_lambda", config.ppo.gae_lambda);
+  ppo.read("clip_range", config.ppo.clip_range);
+  ppo.read("value_clip_range", config.ppo.value_clip_range);
+  ppo.read("entropy_coef", config.ppo.entropy_coef);
+  ppo.read("value_coef", config.ppo.value_coef);
+  ppo.read("max_grad_norm", config.ppo.max_grad_norm);
+  ppo.read("epochs", config.ppo.epochs);
+  ppo.read("minibatch_size", config.ppo.minibatch_size);
+  ppo.read("log_std_init", config.ppo.log_std_init);
+  ppo.read("normalize_advantages", config.ppo.normalize_advantages);
+  ppo.finish();
+
+  reader.finish();
+  config.scenario = common::load_scenario_config(config.scenario_path);
+  config.validate();
+  return config;
+}
+
+bool config_file_selects_ppo(const std::string& path) {
+  const YAML::Node root = common::load_yaml_file(path);
+  if (!root.IsMap() || !root["algorithm"]) return false;
+  try {
+    return root["algorithm"].as<std::string>() == "ppo";
+  } catch (const YAML::Exception&) {
+    throw common::ConfigError(path + ".algorithm: cannot be read as a string");
+  }
+}
+
+struct PpoTrainer::Impl {
+  explicit Impl(const PpoTrainerConfig& c)
+      : arenas(training_scenario(c), c.num_arenas, common::derive_seed(c.seed, 1)),
+        obs_dim(arenas.obs_dim()),
+        total(arenas.total_agents()),
+        ppo(obs_dim, common::Arena::kActionDim, with_hash(c.ppo, arenas.arena(0).obs_spec().hash()),
+            common::derive_seed(c.seed, 2)),
+        rollout(c.n_steps, total, obs_dim, common::Arena::kActionDim),
+        pre_tanh(total, common::Arena::kActionDim),
+        actions(total, common::Arena::kActionDim),
+        next_value(total) {}
+
+  static common::ScenarioConfig training_scenario(const PpoTrainerConfig& c) {
+    common::ScenarioConfig scenario = c.scenario;
+    scenario.episode.arrival_mode = c.train_arrival_mode;
+    return scenario;
+  }
+  static PpoConfig with_hash(PpoConfig config, std::uint64_t hash) {
+    config.obs_spec_hash = hash;
+    return config;
+  }
+
+  common::ArenaBatch arenas;
+  int obs_dim;
+  int total;
+  Ppo ppo;
+  PpoRollout rollout;
+  common::RowMatrix pre_tanh, actions;
+  Eigen::VectorXf next_value;
+  PpoStats last_stats;
+  std::int64_t rollouts = 0;
+};
+
+PpoTrainer::PpoTrainer(const PpoTrainerConfig& config) : config_(config) {
+  config_.validate();
+  impl_ = new Impl(config_);
+}
+
+PpoTrainer::~PpoTrainer() { delete impl_; }
+
+const Ppo& PpoTrainer::ppo() const { return impl_->ppo; }
+
+void PpoTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
+  Impl& m = *impl_;
+  namespace fs = std::filesystem;
+  fs::create_directories(config_.output_dir);
+  const std::string curve_path = config_.output_dir + "/curve.csv";
+  std::ofstream curve(curve_path);
+  if (!curve) throw common::ConfigError(curve_path + ": cannot open for writing");
+  curve << "env_steps,wall_seconds,updates,eval_return,success_rate,danger_rate,collisions,"
+           "extra_distance,extra_steps,arrived_share,beta,energy,alpha,train_success_rate,"
+           "train_episodes\n";
+
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+
+  const int num_arenas = m.arenas.num_arenas();
+  const int n = m.arenas.arena(0).num_agents();
+  const int total = m.total;
+  const int obs_dim = m.obs_dim;
+  const auto eval_seeds = actor::evaluation_seeds(config_.eval_episodes);
+  common::GaussianMeanPolicy eval_policy(m.ppo.policy(), "ppo");
+  std::vector<std::uint64_t> episodes_started(static_cast<std::size_t>(num_arenas), 1);
+
+  std::int64_t env_steps = 0;
+  std::int64_t next_eval = 0;
+  int train_episodes = 0;
+  int train_successes = 0;
+  double last_progress = 0.0;
+  std::int64_t last_progress_steps = 0;
+  std::int64_t last_progress_updates = 0;
+
+  auto evaluate_now = [&] {
+    const double t_eval = seconds();
+    const actor::EvaluationResult eval =
+        actor::evaluate(config_.scenario, eval_policy, eval_seeds, 16);
+    CurvePoint p;
+    p.env_steps = env_steps;
+    p.wall_seconds = seconds();
+    p.updates = m.ppo.gradient_steps();
+    p.eval_return = eval.summary.mean_return;
+    p.success_rate = eval.summary.success_rate;
+    p.danger_rate = eval.summary.danger_rate;
+    p.collisions = eval.summary.collisions;
+    p.extra_distance = eval.summary.extra_distance;
+    p.extra_steps = eval.summary.extra_steps;
+    p.arrived_share = eval.summary.arrived_share;
+    p.beta = 0.0;
+    p.energy = 0.0;
+    p.alpha = config_.ppo.entropy_coef;
+    p.train_episodes = train_episodes;
+    p.train_success_rate = train_episodes > 0 ? static_cast<double>(train_successes) / train_episodes : 0.0;
+    train_episodes = 0;
+    train_successes = 0;
+    curve << p.env_steps << ',' << p.wall_seconds << ',' << p.updates << ',' << p.eval_return << ','
+          << p.success_rate << ',' << p.danger_rate << ',' << p.collisions << ',' << p.extra_distance
+          << ',' << p.extra_steps << ',' << p.arrived_share << ',' << p.beta << ',' << p.energy << ','
+          << p.alpha << ',' << p.train_success_rate << ',' << p.train_episodes << '\n';
+    curve.flush();
+    spdlog::info("eval @ {} env steps ({:.0f} s, eval {:.1f} s): success {:.0f}%  arrived {:.0f}%  "
+                 "danger {:.2f}%  return {:.2f}  std {:.3f}",
+                 p.env_steps, p.wall_seconds, p.wall_seconds - t_eval, 100 * p.success_rate,
+                 100 * p.arrived_share, 100 * p.danger_rate, p.eval_return,
+                 m.ppo.log_std().array().exp().mean());
+    if (on_point) on_point(p);
+  };
+
+  spdlog::info("training ppo on {} agents x {} arenas, obs dim {}, rollout {} steps x {} samples, "
+               "budget {} env steps, seed {}",
+               n, num_arenas, obs_dim, config_.n_steps, total, config_.env_steps, config_.seed);
+
+  PpoRollout& ro = m.rollout;
+  while (env_steps < config_.env_steps && !stop_requested_.load()) {
+    // Shorten the last rollout so that training ends exactly at the budget.
+    const std::int64_t remaining = (config_.env_steps - env_steps + num_arenas - 1) / num_arenas;
+    const int steps = static_cast<int>(std::min<std::int64_t>(config_.n_steps, remaining));
+    ro.clear();
+    bool stopped = false;
+    for (int t = 0; t < steps; ++t) {
+      if (env_steps >= next_eval) {
+        evaluate_now();
+        next_eval += config_.eval_every;
+      }
+      if (stop_requested_.load()) {
+        stopped = true;
+        break;
+      }
+      const Eigen::Index first = ro.row(t, 0);
+      ro.obs.middleRows(first, total) =
+          Eigen::Map<const common::RowMatrix>(m.arenas.observations(), total, obs_dim);
+      m.ppo.act(ro.obs.middleRows(first, total), m.pre_tanh, m.actions,
+                ro.log_prob.segment(first, total), ro.value.segment(first, total));
+      ro.pre_tanh.middleRows(first, total) = m.pre_tanh;
+      m.arenas.step(m.actions.data());
+
+      const bool last_step = t == steps - 1;
+      bool need_bootstrap = last_step;
+      for (int k = 0; k < num_arenas; ++k) {
+        const common::Arena& arena = m.arenas.arena(k);
+        const common::StepResult& step = arena.last_step();
+        const int offset = m.arenas.agent_offset(k);
+        const bool arena_done = arena.done();
+        for (int i = 0; i < n; ++i) {
+          const auto u = static_cast<std::size_t>(i);
+          const auto row = static_cast<std::size_t>(first + offset + i);
+          const bool active = step.active_before[u] != 0;
+          const bool terminal = active && step.terminal[u] != 0;
+          // The end of an agent's episode without a terminal bootstraps from
+          // V(next_obs): step limit, continue-mode episode end, stop-mode
+          // arrival without arrival_terminal.
+          const bool truncated = active && !terminal && (step.truncated[u] != 0 || arena_done);
+          ro.valid[row] = active ? 1 : 0;
+          ro.terminal[row] = terminal ? 1 : 0;
+          ro.truncated[row] = truncated ? 1 : 0;
+          ro.reward[static_cast<Eigen::Index>(row)] = active ? step.reward[u] : 0.0f;
+          need_bootstrap = need_bootstrap || truncated;
+        }
+      }
+      if (need_bootstrap) {
+        // V(next_obs) before any reset: used at truncations and at the segment end.
+        m.ppo.values(Eigen::Map<const common::RowMatrix>(m.arenas.observations(), total, obs_dim),
+                     m.next_value);
+        ro.bootstrap_value.segment(first, total) = m.next_value;
+      }
+      ro.steps_filled = t + 1;
+      env_steps += num_arenas;
+
+      for (int k = 0; k < num_arenas; ++k) {
+        common::Arena& arena = m.arenas.arena(k);
+        if (!arena.done()) continue;
+        const common::EpisodeMetrics metrics = arena.metrics();
+        ++train_episodes;
+        train_successes += metrics.success ? 1 : 0;
+        const auto ku = static_cast<std::size_t>(k);
+        m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku),
+                                              episodes_started[ku]++));
+      }
+
+      const double now = seconds();
+      if (now - last_progress >= config_.progress_seconds) {
+        const double dt = now - last_progress;
+        const PpoStats& s = m.last_stats;
+        spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  rollouts {}  "
+                     "pi loss {:.4f}  v loss {:.3f}  kl {:.4f}  clip {:.3f}  ev {:.2f}  std {:.3f}",
+                     env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
+                     static_cast<double>(env_steps - last_progress_steps) / dt,
+                     static_cast<double>(m.ppo.gradient_steps() - last_progress_updates) / dt, m.rollouts,
+                     s.policy_loss, s.value_loss, s.approx_kl, s.clip_fraction, s.explained_variance,
+                     s.std);
+        last_progress = now;
+        last_progress_steps = env_steps;
+        last_progress_updates = m.ppo.gradient_steps();
+      }
+    }
+    if (stopped || ro.steps_filled == 0) break;
+    m.last_stats = m.ppo.update(ro);
+    ++m.rollouts;
+  }
+  evaluate_now();
+  m.ppo.policy().save(config_.output_dir + "/policy.bin");
+  m.ppo.save_checkpoint(config_.output_dir + "/checkpoint.bin");
+  spdlog::info("done: {} env steps, {} rollouts, {} gradient steps, {:.0f} s; wrote {}/curve.csv, "
+               "policy.bin, checkpoint.bin",
+               env_steps, m.rollouts, m.ppo.gradient_steps(), seconds(), config_.output_dir);
+}
+
+}  // namespace mact::learner
