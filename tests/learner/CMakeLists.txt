@@ -11,3 +11,6 @@ mact_add_test(NAME learner_sac_learns_test SOURCES sac_learns_test.cpp
   LIBS mact::local_trainer LABEL learning TIMEOUT 600)
 # PPO: GAE, clipped surrogate, gradient clipping, config errors, toy task (unit)
 mact_add_test(NAME learner_ppo_test SOURCES ppo_test.cpp LIBS mact::ppo LABEL unit TIMEOUT 120)
+# PPO trainer end to end on 2 agents (label learning; ~3 s measured)
+mact_add_test(NAME learner_ppo_learns_test SOURCES ppo_learns_test.cpp
+  LIBS mact::ppo LABEL learning TIMEOUT 600)
