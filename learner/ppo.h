@@ -38,9 +38,9 @@
 /// Parameter sharing: one policy and one value net for all agents; each agent
 /// of each arena is its own GAE sequence (a column of the rollout).
 ///
-/// All buffers are allocated at construction for config.minibatch_size and
-/// for the rollout shape given to PpoRollout; update() allocates nothing.
-/// Single-threaded; not thread-safe.
+/// Minibatch buffers are allocated at construction for config.minibatch_size,
+/// rollout buffers by PpoRollout; update() allocates nothing after its first
+/// call on a rollout of a given shape. Single-threaded; not thread-safe.
 
 #include <cstdint>
 #include <span>
@@ -114,8 +114,8 @@ SurrogateTerm clipped_surrogate(float log_prob_new, float log_prob_old, float ad
 float clip_gradient_norm(Eigen::Ref<Eigen::VectorXf> gradient, float max_norm);
 
 /// One rollout of `num_steps` x `num_sequences` samples (step-major, as
-/// compute_gae). Filled by the trainer, read by Ppo::update. Hot data:
-/// (obs_dim + 2 act_dim + 9) floats per sample.
+/// compute_gae). Filled by the trainer, read by Ppo::update. Hot data per
+/// sample: obs_dim + act_dim + 6 floats and 3 bytes.
 struct PpoRollout {
   int num_steps = 0;       ///< capacity in steps
   int num_sequences = 0;   ///< agents (all arenas)
