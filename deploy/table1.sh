@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Table 1 and Fig. 4 of the paper from trained checkpoints: APF, ORCA and every
+# learned policy found under RUN_DIR (<agents>_<algorithm>_s<seed>/policy.bin,
+# as deploy/run_learning.sh and mact_train -a ppo write them), on the 5- and
+# 10-agent scenarios, 50 evaluation episodes each.
+#
+#   deploy/table1.sh [RUN_DIR=runs/learning] [OUT=runs/table1] [EPISODES=50]
+#
+# Writes OUT/scenario_<n>/results.{csv,md,json} (one row per policy and seed),
+# OUT/table1.md (methods: mean over seeds, min..max spread, seed count) and a
+# trajectory figure per scenario (evaluation seed index 0).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run_dir=${1:-runs/learning}; out=${2:-runs/table1}; episodes=${3:-50}
+BUILD_DIR=${MACT_BUILD_DIR:-build}
+[ -x "$BUILD_DIR/actor/mact_evaluate" ] || bash deploy/build.sh
+mkdir -p "$out"
+table="$out/table1.md"
+{
+  echo "| agents | method | seeds | success | danger-state rate | collisions / episode | extra distance (m) | extra steps | common episodes |"
+  echo "|---|---|---|---|---|---|---|---|---|"
+} > "$table"
+for n in 5 10; do
+  policies=(--policy apf --policy orca)
+  for algo in ppo sac mact; do
+    for f in "$run_dir/${n}_${algo}_s"*/policy.bin; do
+      [ -e "$f" ] || continue
+      seed=$(basename "$(dirname "$f")" | sed 's/.*_s//')
+      policies+=(--policy "${algo}_s${seed}=$f")
+    done
+  done
+  "$BUILD_DIR/actor/mact_evaluate" "${policies[@]}" --scenario "deploy/configs/scenario_${n}.yaml" \
+    --episodes "$episodes" --trajectory 0 --out "$out/scenario_${n}"
+  # Group rows by method (policy name without _s<seed>): mean, min..max over seeds.
+  awk -F, -v n="$n" '
+    NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+    { m = $col["policy"]; sub(/_s[0-9]+$/, "", m)
+      if (!(m in k)) order[++nm] = m
+      k[m]++; common[m] = $col["common_episodes"]
+      for (f = 1; f <= 4; f++) {
+        name = (f == 1 ? "success_rate" : f == 2 ? "danger_rate" : f == 3 ? "collisions" : "extra_distance")
+        v = $col[name] + 0; sum[m, f] += v
+        if (k[m] == 1 || v < lo[m, f]) lo[m, f] = v; if (k[m] == 1 || v > hi[m, f]) hi[m, f] = v }
+      es[m] += $col["extra_steps"] }
+    function cell(m, f, scale, fmt) {
+      s = sprintf(fmt, scale * sum[m, f] / k[m])
+      if (k[m] > 1) s = s sprintf(" (" fmt ".." fmt ")", scale * lo[m, f], scale * hi[m, f])
+      return s }
+    END { for (i = 1; i <= nm; i++) { m = order[i]
+      printf "| %d | %s | %d | %s | %s | %s | %s | %.1f | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
+        cell(m, 2, 100, "%.2f%%"), cell(m, 3, 1, "%.1f"), cell(m, 4, 1, "%.3f"), es[m] / k[m], common[m] } }
+  ' "$out/scenario_${n}/results.csv" >> "$table"
+done
+{
+  echo ""
+  echo "Success, danger-state rate and collisions are over all $episodes evaluation episodes of each policy;"
+  echo "extra distance and extra steps only over the episodes that every listed policy (every seed) solved"
+  echo "on that scenario (column 'common episodes'). Learned methods: mean over training seeds, (min..max)."
+} >> "$table"
+echo "table1: wrote $table"
+cat "$table"
