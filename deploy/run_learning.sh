@@ -8,6 +8,7 @@
 #
 # Each run: build/learner/mact_train -c deploy/configs/train_<agents>.yaml
 #           -a <algorithm> -s <seed> -n <env-steps> -o <out>/<agents>_<algorithm>_s<seed>
+# (algorithm ppo: deploy/configs/train_ppo_<agents>.yaml).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds="1 2 3"; agents="5 10"; algorithms="sac mact"; env_steps=""; jobs=2; out=runs/learning
@@ -19,7 +20,7 @@ while [ "$#" -gt 0 ]; do
     --env-steps) env_steps=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
-    -h|--help) sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "run_learning: unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -36,7 +37,8 @@ export BUILD_DIR out env_steps
 xargs -P "$jobs" -L 1 bash -c '
   n=$0; a=$1; s=$2; dir="$out/${n}_${a}_s${s}"
   extra=(); [ -n "$env_steps" ] && extra=(-n "$env_steps")
-  "$BUILD_DIR/learner/mact_train" -c "deploy/configs/train_${n}.yaml" -a "$a" -s "$s" "${extra[@]}" -o "$dir" \
+  config="deploy/configs/train_${n}.yaml"; [ "$a" = ppo ] && config="deploy/configs/train_ppo_${n}.yaml"
+  "$BUILD_DIR/learner/mact_train" -c "$config" -a "$a" -s "$s" "${extra[@]}" -o "$dir" \
     > "$dir.log" 2>&1 && echo "run_learning: done $dir" || echo "run_learning: FAILED $dir (see $dir.log)"
 ' < "$list"
 bash deploy/summarize_learning.sh "$out"

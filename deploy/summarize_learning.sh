@@ -12,7 +12,7 @@ summary="$dir/summary.md"
 } > "$summary"
 for n in 5 10; do
   specs=()
-  for a in sac mact; do
+  for a in sac ppo mact; do
     ls "$dir/${n}_${a}_s"*/curve.csv > /dev/null 2>&1 || continue
     specs+=("$a=$dir/${n}_${a}_s*/curve.csv")
     # Final row of each seed's curve; mean over seeds.
