@@ -206,12 +206,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;
   namespace fs = std::filesystem;
   fs::create_directories(config_.output_dir);
-  const std::string curve_path = config_.output_dir + "/curve.csv";
-  std::ofstream curve(curve_path);
-  if (!curve) throw common::ConfigError(curve_path + ": cannot open for writing");
-  curve << "env_steps,wall_seconds,updates,eval_return,success_rate,danger_rate,collisions,"
-           "extra_distance,extra_steps,arrived_share,beta,energy,alpha,train_success_rate,"
-           "train_episodes\n";
+  CurveWriter curve(config_.output_dir + "/curve.csv");
 
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
@@ -236,45 +231,22 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   std::int64_t env_steps = 0;
   std::int64_t next_eval = 0;
   double update_credit = 0.0;
-  int train_episodes = 0;
-  int train_successes = 0;
+  TrainingEpisodeCounter train_counter;
   double last_progress = 0.0;
   std::int64_t last_progress_steps = 0;
   std::int64_t last_progress_updates = 0;
-  CurvePoint last_point;
 
   auto evaluate_now = [&] {
     const double t_eval = seconds();
     const actor::EvaluationResult eval =
         actor::evaluate(config_.scenario, eval_policy, eval_seeds, 16);
-    CurvePoint p;
-    p.env_steps = env_steps;
-    p.wall_seconds = seconds();
-    p.updates = m.updates;
-    p.eval_return = eval.summary.mean_return;
-    p.success_rate = eval.summary.success_rate;
-    p.danger_rate = eval.summary.danger_rate;
-    p.collisions = eval.summary.collisions;
-    p.extra_distance = eval.summary.extra_distance;
-    p.extra_steps = eval.summary.extra_steps;
-    p.arrived_share = eval.summary.arrived_share;
+    CurvePoint p = curve_point(eval.summary, env_steps, seconds(), m.updates);
     p.beta = config_.algorithm == Algorithm::kMact ? m.beta : 0.0;
     p.energy = m.last_energy;
     p.alpha = m.sac.alpha();
-    p.train_episodes = train_episodes;
-    p.train_success_rate = train_episodes > 0 ? static_cast<double>(train_successes) / train_episodes : 0.0;
-    train_episodes = 0;
-    train_successes = 0;
-    curve << p.env_steps << ',' << p.wall_seconds << ',' << p.updates << ',' << p.eval_return << ','
-          << p.success_rate << ',' << p.danger_rate << ',' << p.collisions << ',' << p.extra_distance
-          << ',' << p.extra_steps << ',' << p.arrived_share << ',' << p.beta << ',' << p.energy << ','
-          << p.alpha << ',' << p.train_success_rate << ',' << p.train_episodes << '\n';
-    curve.flush();
-    spdlog::info("eval @ {} env steps ({:.0f} s, eval {:.1f} s): success {:.0f}%  arrived {:.0f}%  "
-                 "danger {:.2f}%  return {:.2f}  beta {:.3f}",
-                 p.env_steps, p.wall_seconds, p.wall_seconds - t_eval, 100 * p.success_rate,
-                 100 * p.arrived_share, 100 * p.danger_rate, p.eval_return, p.beta);
-    last_point = p;
+    train_counter.flush_into(p);
+    curve.write(p);
+    log_evaluation(p, p.wall_seconds - t_eval, fmt::format("beta {:.3f}", p.beta));
     if (on_point) on_point(p);
   };
 
@@ -319,8 +291,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
       common::Arena& arena = m.arenas.arena(k);
       if (!arena.done()) continue;
       const common::EpisodeMetrics metrics = arena.metrics();
-      ++train_episodes;
-      train_successes += metrics.success ? 1 : 0;
+      train_counter.add(metrics.success);
       const auto ku = static_cast<std::size_t>(k);
       ++episode_id[ku];
       m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku), episodes_started[ku]++));

@@ -12,6 +12,7 @@
 #include "common/sim/scenario_config.h"
 #include "discriminator/beta_solver.h"
 #include "discriminator/energy_model.h"
+#include "learner/learning_curve.h"
 #include "learner/mixup.h"
 #include "learner/sac.h"
 
@@ -74,25 +75,6 @@ struct TrainerConfig {
 /// Reads a trainer YAML strictly (unknown keys throw ConfigError naming them),
 /// loads the scenario it names and validates everything.
 TrainerConfig load_trainer_config(const std::string& path);
-
-/// One row of the learning curve (curve.csv).
-struct CurvePoint {
-  std::int64_t env_steps = 0;
-  double wall_seconds = 0;
-  std::int64_t updates = 0;
-  double eval_return = 0;    ///< mean episode return per agent on the evaluation seeds
-  double success_rate = 0;   ///< share of evaluation episodes where every agent arrived
-  double danger_rate = 0;
-  double collisions = 0;
-  double extra_distance = 0;
-  double extra_steps = 0;
-  double arrived_share = 0;
-  double beta = 0;           ///< 0 for plain SAC
-  double energy = 0;         ///< last measured E[energy]
-  double alpha = 0;
-  double train_success_rate = 0;  ///< over training episodes since the previous point
-  double train_episodes = 0;
-};
 
 class LocalTrainer {
  public:

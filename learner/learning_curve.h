@@ -1,0 +1,62 @@
+#pragma once
+/// The learning curve every in-process trainer (SAC/MACT, PPO) writes:
+/// one row per evaluation, curve.csv in the run's output folder.
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "actor/evaluation.h"
+
+namespace mact::learner {
+
+/// One row of the learning curve (curve.csv).
+struct CurvePoint {
+  std::int64_t env_steps = 0;
+  double wall_seconds = 0;
+  std::int64_t updates = 0;  ///< gradient steps so far
+  double eval_return = 0;    ///< mean episode return per agent on the evaluation seeds
+  double success_rate = 0;   ///< share of evaluation episodes where every agent arrived
+  double danger_rate = 0;
+  double collisions = 0;
+  double extra_distance = 0;
+  double extra_steps = 0;
+  double arrived_share = 0;
+  double beta = 0;           ///< 0 for plain SAC and PPO
+  double energy = 0;         ///< last measured E[energy] (MACT)
+  double alpha = 0;          ///< SAC entropy coefficient (PPO: its entropy bonus weight)
+  double train_success_rate = 0;  ///< over training episodes since the previous point
+  double train_episodes = 0;
+};
+
+/// The evaluation fields of a curve point from an evaluation summary.
+CurvePoint curve_point(const actor::EvaluationSummary& summary, std::int64_t env_steps,
+                       double wall_seconds, std::int64_t updates);
+
+/// Counts training episodes between two curve points.
+struct TrainingEpisodeCounter {
+  int episodes = 0;
+  int successes = 0;
+  void add(bool success) {
+    ++episodes;
+    successes += success ? 1 : 0;
+  }
+  /// Writes the share since the last call into `point` and starts over.
+  void flush_into(CurvePoint& point);
+};
+
+/// Writes curve.csv: the header at construction, one flushed row per write().
+class CurveWriter {
+ public:
+  /// Throws ConfigError naming the file when it cannot be opened.
+  explicit CurveWriter(const std::string& path);
+  void write(const CurvePoint& point);
+
+ private:
+  std::ofstream file_;
+};
+
+/// The progress line of an evaluation; `extra` is appended (e.g. "beta 0.500").
+void log_evaluation(const CurvePoint& point, double eval_seconds, const std::string& extra);
+
+}  // namespace mact::learner
