@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job: install, build, run the simulator once with a go-to-goal
 # controller, then train MACT on the 10-agent scenario in one process and
-# evaluate it (curve + final evaluation in runs/quickstart/).
+# evaluate it beside APF and ORCA (curve, policy and tables in runs/quickstart/).
 # Extra arguments go to mact_train (e.g. --env-steps 50000 --seed 2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -13,4 +13,7 @@ echo "== simulator: go-to-goal controller, 10 agents, 5 episodes"
 echo "== training MACT (deploy/configs/train_10.yaml); Ctrl-C stops early and still writes results"
 "$BUILD_DIR/learner/mact_train" --config deploy/configs/train_10.yaml --out runs/quickstart "$@"
 deploy/plot_curves.sh runs/quickstart/curve_success.png success_rate "mact=runs/quickstart/curve.csv"
-echo "== done: runs/quickstart/curve.csv, policy.bin, checkpoint.bin, curve_success.png"
+echo "== evaluating the trained policy beside APF and ORCA on 50 evaluation seeds"
+"$BUILD_DIR/actor/mact_evaluate" --policy apf --policy orca --policy mact=runs/quickstart/policy.bin \
+  --scenario deploy/configs/scenario_10.yaml --episodes 50 --trajectory 0 --out runs/quickstart/eval
+echo "== done: runs/quickstart/{curve.csv,policy.bin,checkpoint.bin,curve_success.png} and runs/quickstart/eval/"

@@ -13,7 +13,14 @@ PACKAGES=(
   gnuplot-nox iproute2 util-linux
 )
 
-if [ "$(id -u)" -eq 0 ]; then SUDO=(); else SUDO=(sudo); fi
+if [ "$(id -u)" -eq 0 ]; then
+  SUDO=()
+elif command -v sudo > /dev/null 2>&1; then
+  SUDO=(sudo)
+else
+  echo "setup: run as root (or install sudo): missing packages must be installed with apt-get" >&2
+  SUDO=(false)
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

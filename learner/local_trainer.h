@@ -41,13 +41,13 @@ struct TrainerConfig {
   /// are a fixed list independent of it (actor/evaluation.h).
   std::uint64_t seed = 1;
   /// Budget of env steps (one step of one arena = num_agents transitions), > 0.
-  std::int64_t env_steps = 200'000;
+  std::int64_t env_steps = 300'000;
   /// Arenas stepped together; their agents share one batched inference, >= 1.
   int num_arenas = 4;
   /// Uniform random actions for the first env steps, >= 0.
   std::int64_t warmup_env_steps = 2'000;
   /// SAC gradient steps per env step (fractions accumulate), > 0.
-  double updates_per_env_step = 0.25;
+  double updates_per_env_step = 1.0;
   /// Do not update before the buffer holds this many transitions, >= batch.
   std::int64_t learning_starts = 5'000;
   /// Evaluate every this many env steps (and at the end), > 0.

@@ -1,5 +1,6 @@
 # mact_train: MACT on the 5-agent scenario. Every key is optional; the
-# values here are the defaults of learner/local_trainer.h unless noted.
+# values here are the defaults of learner/local_trainer.h (sac.hidden_sizes:
+# the library default is 256 x 256; 128 x 128 is our measured choice).
 algorithm: mact               # sac | mact
 scenario: deploy/configs/scenario_5.yaml
 train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop
