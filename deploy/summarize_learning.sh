@@ -44,10 +44,10 @@ for n in 5 10; do
     hit_r=$(awk -v t="$sac_return" '$3 >= t { print $1; exit }' "$dir/.mact_$n")
     echo "" >> "$summary"
     echo "$n agents: SAC's final mean success $(awk -v v="$sac_final" 'BEGIN{printf "%.1f%%", 100*v}') at $sac_steps env steps;" \
-      "MACT's mean curve first reaches it at ${hit:-never} env steps" \
+      "MACT's mean curve first reaches it at ${hit:-no point within the budget} env steps" \
       "$( [ -n "${hit:-}" ] && awk -v h="$hit" -v s="$sac_steps" 'BEGIN{printf "(%.0f%% of SAC'"'"'s steps)", 100*h/s}')," \
-      "and SAC's final return $(printf %.1f "$sac_return") at ${hit_r:-never} env steps" \
-      "$( [ -n "${hit_r:-}" ] && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "(%.0f%%)", 100*h/s}')." >> "$summary"
+      "and SAC's final return $(printf %.1f "$sac_return") at ${hit_r:-no point within the budget}" \
+      "$( [ -n "${hit_r:-}" ] && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "env steps (%.0f%%)", 100*h/s}')." >> "$summary"
     rm -f "$dir/.sac_$n" "$dir/.mact_$n"
   fi
 done

@@ -47,8 +47,11 @@ for n in 5 10; do
       if (k[m] > 1) s = s sprintf(" (" fmt ".." fmt ")", scale * lo[m, f], scale * hi[m, f])
       return s }
     END { for (i = 1; i <= nm; i++) { m = order[i]
-      printf "| %d | %s | %d | %s | %s | %s | %s | %.1f | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
-        cell(m, 2, 100, "%.2f%%"), cell(m, 3, 1, "%.1f"), cell(m, 4, 1, "%.3f"), es[m] / k[m], common[m] } }
+      # Without a common solved episode there is nothing to compare: say so, do not print 0.
+      xd = common[m] > 0 ? cell(m, 4, 1, "%.3f") : "n/a"
+      xs = common[m] > 0 ? sprintf("%.1f", es[m] / k[m]) : "n/a"
+      printf "| %d | %s | %d | %s | %s | %s | %s | %s | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
+        cell(m, 2, 100, "%.2f%%"), cell(m, 3, 1, "%.1f"), xd, xs, common[m] } }
   ' "$out/scenario_${n}/results.csv" >> "$table"
 done
 {
