@@ -195,10 +195,10 @@ struct LocalTrainer::Impl {
 
 LocalTrainer::LocalTrainer(const TrainerConfig& config) : config_(config) {
   config_.validate();
-  impl_ = new Impl(config_);
+  impl_ = std::make_unique<Impl>(config_);
 }
 
-LocalTrainer::~LocalTrainer() { delete impl_; }
+LocalTrainer::~LocalTrainer() = default;
 
 const Sac& LocalTrainer::sac() const { return impl_->sac; }
 
@@ -219,9 +219,11 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   const auto eval_seeds = actor::evaluation_seeds(config_.eval_episodes);
   common::GaussianMeanPolicy eval_policy(m.sac.policy(), to_string(config_.algorithm));
 
-  std::vector<std::uint64_t> episode_id(static_cast<std::size_t>(num_arenas));
+  // Episode k of arena a: id (a << 32) + k, seed derived from (seed, a, k).
   std::vector<std::uint64_t> episodes_started(static_cast<std::size_t>(num_arenas), 1);
-  for (int k = 0; k < num_arenas; ++k) episode_id[static_cast<std::size_t>(k)] = static_cast<std::uint64_t>(k) << 32;
+  auto episode_id = [&](int arena) {
+    return (static_cast<std::uint64_t>(arena) << 32) + episodes_started[static_cast<std::size_t>(arena)];
+  };
 
   common::RowMatrix obs(total, obs_dim);
   common::RowMatrix actions(total, common::Arena::kActionDim);
@@ -279,9 +281,10 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
         const int row = offset + i;
         const bool terminal = step.terminal[u] != 0;
         const bool episode_end = terminal || step.truncated[u] != 0 || arena_done;
-        m.buffer.add_step(0, static_cast<std::uint32_t>(row), episode_id[static_cast<std::size_t>(k)], t,
+        constexpr int kAct = common::Arena::kActionDim;
+        m.buffer.add_step(0, static_cast<std::uint32_t>(row), episode_id(k), t,
                           {obs.data() + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
-                          {actions.data() + static_cast<std::ptrdiff_t>(row) * 2, 2}, step.reward[u], terminal,
+                          {actions.data() + static_cast<std::ptrdiff_t>(row) * kAct, kAct}, step.reward[u], terminal,
                           {next_obs + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
                           episode_end);
       }
@@ -293,7 +296,6 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
       const common::EpisodeMetrics metrics = arena.metrics();
       train_counter.add(metrics.success);
       const auto ku = static_cast<std::size_t>(k);
-      ++episode_id[ku];
       m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku), episodes_started[ku]++));
     }
     if (m.buffer.size() >= config_.learning_starts) {
@@ -307,7 +309,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     if (now - last_progress >= config_.progress_seconds) {
       const double dt = now - last_progress;
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  "
-                   "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.4f}",
+                   "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.2e}",
                    env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
                    static_cast<double>(env_steps - last_progress_steps) / dt,
                    static_cast<double>(m.updates - last_progress_updates) / dt, m.buffer.size(),

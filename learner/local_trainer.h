@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "common/sim/scenario_config.h"
@@ -94,7 +95,7 @@ class LocalTrainer {
   struct Impl;
   TrainerConfig config_;
   std::atomic<bool> stop_requested_{false};
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mact::learner

@@ -124,10 +124,10 @@ struct PpoTrainer::Impl {
 
 PpoTrainer::PpoTrainer(const PpoTrainerConfig& config) : config_(config) {
   config_.validate();
-  impl_ = new Impl(config_);
+  impl_ = std::make_unique<Impl>(config_);
 }
 
-PpoTrainer::~PpoTrainer() { delete impl_; }
+PpoTrainer::~PpoTrainer() = default;
 
 const Ppo& PpoTrainer::ppo() const { return impl_->ppo; }
 

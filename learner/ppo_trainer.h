@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "common/sim/scenario_config.h"
@@ -87,7 +88,7 @@ class PpoTrainer {
   struct Impl;
   PpoTrainerConfig config_;
   std::atomic<bool> stop_requested_{false};
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
 };
 
 }  // namespace mact::learner
