@@ -39,10 +39,7 @@ ApfConfig apf_config_from_yaml(FieldReader& reader) {
   reader.read("wall_influence", c.wall_influence);
   reader.read("min_clearance", c.min_clearance);
   reader.read("tangential_ratio", c.tangential_ratio);
-  FieldReader drive = reader.child("drive");
-  drive.read("heading_gain", c.drive.heading_gain);
-  drive.read("min_speed", c.drive.min_speed);
-  drive.finish();
+  read_drive_config(reader, c.drive);
   reader.finish();
   c.validate(reader.context());
   return c;

@@ -34,4 +34,11 @@ std::array<float, 2> velocity_to_wheels(Vec2 desired, Vec2 fallback, double v_ma
   return {static_cast<float>(left), static_cast<float>(right)};
 }
 
+void read_drive_config(FieldReader& planner, DriveConfig& config) {
+  FieldReader drive = planner.child("drive");
+  drive.read("heading_gain", config.heading_gain);
+  drive.read("min_speed", config.min_speed);
+  drive.finish();
+}
+
 }  // namespace mact::common

@@ -17,6 +17,7 @@
 #include <string>
 
 #include "common/sim/types.h"
+#include "common/util/yaml_fields.h"
 
 namespace mact::common {
 
@@ -30,6 +31,9 @@ struct DriveConfig {
   /// Throws ConfigError naming `context`.field.
   void validate(const std::string& context) const;
 };
+
+/// Reads the `drive` sub-mapping of a planner's YAML (strict: unknown keys throw).
+void read_drive_config(FieldReader& planner, DriveConfig& config);
 
 /// Wheel commands for the desired robot-frame velocity `desired` (m/s).
 /// `fallback` (robot frame, any length) is the direction to turn towards when

@@ -273,10 +273,7 @@ OrcaConfig orca_config_from_yaml(FieldReader& reader) {
   reader.read("slow_radius", c.slow_radius);
   reader.read("deadlock_bias", c.deadlock_bias);
   reader.read("detour_clearance", c.detour_clearance);
-  FieldReader drive = reader.child("drive");
-  drive.read("heading_gain", c.drive.heading_gain);
-  drive.read("min_speed", c.drive.min_speed);
-  drive.finish();
+  read_drive_config(reader, c.drive);
   reader.finish();
   c.validate(reader.context());
   return c;
