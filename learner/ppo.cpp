@@ -45,21 +45,6 @@ void validate_widths(const std::string& context, const std::string& field,
   }
 }
 
-void write_adam(common::BinaryWriter& writer, const common::AdamState& state) {
-  writer.i64(state.step);
-  writer.floats(state.m);
-  writer.floats(state.v);
-}
-
-common::AdamState read_adam(common::BinaryReader& reader, Eigen::Index size, const char* field) {
-  common::AdamState state;
-  state.step = reader.i64(field);
-  if (state.step < 0) reader.fail(field, "negative step count");
-  reader.floats(state.m, field, size);
-  reader.floats(state.v, field, size);
-  if ((state.v.array() < 0.0f).any()) reader.fail(field, "negative second moment");
-  return state;
-}
 
 void write_sizes(common::BinaryWriter& writer, const std::vector<int>& sizes) {
   writer.u32(static_cast<std::uint32_t>(sizes.size()));
@@ -434,10 +419,7 @@ PpoStats Ppo::update(PpoRollout& rollout) {
 
 void Ppo::save_checkpoint(const std::string& path) const {
   common::write_file_atomically(path, [&](common::BinaryWriter& writer) {
-    writer.bytes(kPpoMagic, sizeof kPpoMagic);
-    writer.u32(kPpoFormatVersion);
-    writer.i32(obs_dim_);
-    writer.i32(act_dim_);
+    common::write_checkpoint_header(writer, kPpoMagic, kPpoFormatVersion, obs_dim_, act_dim_);
     write_sizes(writer, config_.hidden_sizes);
     write_sizes(writer, config_.value_hidden_sizes);
     writer.u64(config_.obs_spec_hash);
@@ -448,8 +430,8 @@ void Ppo::save_checkpoint(const std::string& path) const {
     writer.checksum();
     policy_.write(writer);
     common::write_mlp(writer, value_, config_.obs_spec_hash, common::NetworkRole::kGeneric);
-    write_adam(writer, policy_adam_);
-    write_adam(writer, value_adam_);
+    common::write_adam_state(writer, policy_adam_);
+    common::write_adam_state(writer, value_adam_);
     writer.checksum();
   });
 }
@@ -458,21 +440,7 @@ void Ppo::load_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open PPO checkpoint");
   common::BinaryReader reader(in, path);
-  char magic[sizeof kPpoMagic];
-  reader.bytes(magic, sizeof magic, "magic");
-  if (std::memcmp(magic, kPpoMagic, sizeof magic) != 0) reader.fail("magic", "not a PPO checkpoint");
-  const std::uint32_t version = reader.u32("format_version");
-  if (version != kPpoFormatVersion) {
-    reader.fail("format_version", std::to_string(version) + ", this build reads " +
-                                      std::to_string(kPpoFormatVersion));
-  }
-  const std::int32_t obs_dim = reader.i32("obs_dim");
-  const std::int32_t act_dim = reader.i32("act_dim");
-  if (obs_dim != obs_dim_ || act_dim != act_dim_) {
-    reader.fail("obs_dim/act_dim", std::to_string(obs_dim) + "/" + std::to_string(act_dim) +
-                                       ", expected " + std::to_string(obs_dim_) + "/" +
-                                       std::to_string(act_dim_));
-  }
+  common::read_checkpoint_header(reader, kPpoMagic, kPpoFormatVersion, obs_dim_, act_dim_, "PPO");
   read_sizes(reader, config_.hidden_sizes, "hidden_sizes");
   read_sizes(reader, config_.value_hidden_sizes, "value_hidden_sizes");
   const std::uint64_t hash = reader.u64("obs_spec_hash");
@@ -491,8 +459,8 @@ void Ppo::load_checkpoint(const std::string& path) {
   const std::vector<int> v_sizes = with_ends(obs_dim_, config_.value_hidden_sizes, 1);
   GaussianPolicy policy = GaussianPolicy::read(reader, hash, p_sizes);
   Mlp value = common::read_mlp(reader, hash, common::NetworkRole::kGeneric, v_sizes);
-  common::AdamState policy_adam = read_adam(reader, policy.network().num_parameters(), "adam_policy");
-  common::AdamState value_adam = read_adam(reader, value.num_parameters(), "adam_value");
+  common::AdamState policy_adam = common::read_adam_state(reader, policy.network().num_parameters(), "adam_policy");
+  common::AdamState value_adam = common::read_adam_state(reader, value.num_parameters(), "adam_value");
   reader.checksum("optimiser_checksum");
   reader.expect_end();
 

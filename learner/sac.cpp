@@ -48,21 +48,6 @@ double forward_macs(const std::vector<int>& sizes) {
   return macs;
 }
 
-void write_adam(common::BinaryWriter& writer, const common::AdamState& state) {
-  writer.i64(state.step);
-  writer.floats(state.m);
-  writer.floats(state.v);
-}
-
-common::AdamState read_adam(common::BinaryReader& reader, Eigen::Index size, const char* field) {
-  common::AdamState state;
-  state.step = reader.i64(field);
-  if (state.step < 0) reader.fail(field, "negative step count");
-  reader.floats(state.m, field, size);
-  reader.floats(state.v, field, size);
-  if ((state.v.array() < 0.0f).any()) reader.fail(field, "negative second moment");
-  return state;
-}
 
 }  // namespace
 
@@ -277,10 +262,7 @@ double Sac::gemm_flops_per_update(int obs_dim, int act_dim, const std::vector<in
 
 void Sac::save_checkpoint(const std::string& path) const {
   common::write_file_atomically(path, [&](common::BinaryWriter& writer) {
-    writer.bytes(kSacMagic, sizeof kSacMagic);
-    writer.u32(kSacFormatVersion);
-    writer.i32(obs_dim_);
-    writer.i32(act_dim_);
+    common::write_checkpoint_header(writer, kSacMagic, kSacFormatVersion, obs_dim_, act_dim_);
     writer.u32(static_cast<std::uint32_t>(config_.hidden_sizes.size()));
     for (const int h : config_.hidden_sizes) writer.i32(h);
     writer.u64(config_.obs_spec_hash);
@@ -294,10 +276,10 @@ void Sac::save_checkpoint(const std::string& path) const {
     for (const Mlp* q : {&q1_, &q2_, &q1_target_, &q2_target_}) {
       common::write_mlp(writer, *q, config_.obs_spec_hash, common::NetworkRole::kQCritic);
     }
-    write_adam(writer, actor_adam_);
-    write_adam(writer, q1_adam_);
-    write_adam(writer, q2_adam_);
-    write_adam(writer, alpha_adam_);
+    common::write_adam_state(writer, actor_adam_);
+    common::write_adam_state(writer, q1_adam_);
+    common::write_adam_state(writer, q2_adam_);
+    common::write_adam_state(writer, alpha_adam_);
     writer.checksum();
   });
 }
@@ -306,21 +288,7 @@ void Sac::load_checkpoint(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path + ": cannot open SAC checkpoint");
   common::BinaryReader reader(in, path);
-  char magic[sizeof kSacMagic];
-  reader.bytes(magic, sizeof magic, "magic");
-  if (std::memcmp(magic, kSacMagic, sizeof magic) != 0) reader.fail("magic", "not a SAC checkpoint");
-  const std::uint32_t version = reader.u32("format_version");
-  if (version != kSacFormatVersion) {
-    reader.fail("format_version", std::to_string(version) + ", this build reads " +
-                                      std::to_string(kSacFormatVersion));
-  }
-  const std::int32_t obs_dim = reader.i32("obs_dim");
-  const std::int32_t act_dim = reader.i32("act_dim");
-  if (obs_dim != obs_dim_ || act_dim != act_dim_) {
-    reader.fail("obs_dim/act_dim", std::to_string(obs_dim) + "/" + std::to_string(act_dim) +
-                                       ", expected " + std::to_string(obs_dim_) + "/" +
-                                       std::to_string(act_dim_));
-  }
+  common::read_checkpoint_header(reader, kSacMagic, kSacFormatVersion, obs_dim_, act_dim_, "SAC");
   const std::uint32_t hidden_count = reader.u32("hidden_sizes");
   if (hidden_count != config_.hidden_sizes.size()) {
     reader.fail("hidden_sizes", std::to_string(hidden_count) + " layers, expected " +
@@ -352,10 +320,10 @@ void Sac::load_checkpoint(const std::string& path) {
   GaussianPolicy actor = GaussianPolicy::read(reader, hash, a_sizes);
   Mlp q[4];
   for (Mlp& net : q) net = common::read_mlp(reader, hash, common::NetworkRole::kQCritic, c_sizes);
-  common::AdamState actor_adam = read_adam(reader, actor.network().num_parameters(), "adam_actor");
-  common::AdamState q1_adam = read_adam(reader, q[0].num_parameters(), "adam_critic_1");
-  common::AdamState q2_adam = read_adam(reader, q[1].num_parameters(), "adam_critic_2");
-  common::AdamState alpha_adam = read_adam(reader, 1, "adam_alpha");
+  common::AdamState actor_adam = common::read_adam_state(reader, actor.network().num_parameters(), "adam_actor");
+  common::AdamState q1_adam = common::read_adam_state(reader, q[0].num_parameters(), "adam_critic_1");
+  common::AdamState q2_adam = common::read_adam_state(reader, q[1].num_parameters(), "adam_critic_2");
+  common::AdamState alpha_adam = common::read_adam_state(reader, 1, "adam_alpha");
   reader.checksum("optimiser_checksum");
   reader.expect_end();
 

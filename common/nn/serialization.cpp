@@ -211,4 +211,49 @@ Mlp load_mlp(const std::string& path, std::uint64_t expected_obs_spec_hash,
   return mlp;
 }
 
+void write_adam_state(BinaryWriter& writer, const AdamState& state) {
+  writer.i64(state.step);
+  writer.floats(state.m);
+  writer.floats(state.v);
+}
+
+AdamState read_adam_state(BinaryReader& reader, Eigen::Index size, const char* field) {
+  AdamState state;
+  state.step = reader.i64(field);
+  if (state.step < 0) reader.fail(field, "negative step count");
+  reader.floats(state.m, field, size);
+  reader.floats(state.v, field, size);
+  if ((state.v.array() < 0.0f).any()) reader.fail(field, "negative second moment");
+  return state;
+}
+
+void write_checkpoint_header(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version,
+                             int obs_dim, int act_dim) {
+  writer.bytes(magic, sizeof magic);
+  writer.u32(version);
+  writer.i32(obs_dim);
+  writer.i32(act_dim);
+}
+
+void read_checkpoint_header(BinaryReader& reader, const char (&magic)[8], std::uint32_t version,
+                            int obs_dim, int act_dim, const char* kind) {
+  char found[sizeof magic];
+  reader.bytes(found, sizeof found, "magic");
+  if (std::memcmp(found, magic, sizeof found) != 0) {
+    reader.fail("magic", std::string("not a ") + kind + " checkpoint");
+  }
+  const std::uint32_t found_version = reader.u32("format_version");
+  if (found_version != version) {
+    reader.fail("format_version", std::to_string(found_version) + ", this build reads " +
+                                      std::to_string(version));
+  }
+  const std::int32_t found_obs = reader.i32("obs_dim");
+  const std::int32_t found_act = reader.i32("act_dim");
+  if (found_obs != obs_dim || found_act != act_dim) {
+    reader.fail("obs_dim/act_dim", std::to_string(found_obs) + "/" + std::to_string(found_act) +
+                                       ", expected " + std::to_string(obs_dim) + "/" +
+                                       std::to_string(act_dim));
+  }
+}
+
 }  // namespace mact::common

@@ -23,6 +23,7 @@
 #include <Eigen/Core>
 
 #include "common/nn/mlp.h"
+#include "common/nn/optimizer.h"
 
 namespace mact::common {
 
@@ -88,6 +89,21 @@ class BinaryReader {
   std::string source_;
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
 };
+
+/// Appends an Adam state (step count, first and second moments).
+void write_adam_state(BinaryWriter& writer, const AdamState& state);
+/// Reads an Adam state for `size` parameters; a negative step count or second
+/// moment fails naming `field`.
+AdamState read_adam_state(BinaryReader& reader, Eigen::Index size, const char* field);
+
+/// Learner checkpoints start with an 8-byte magic, a format version and the
+/// observation and action sizes.
+void write_checkpoint_header(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version,
+                             int obs_dim, int act_dim);
+/// Reads that header and fails (naming the field) unless it carries `magic`
+/// ("not a <kind> checkpoint"), `version` and the given sizes.
+void read_checkpoint_header(BinaryReader& reader, const char (&magic)[8], std::uint32_t version,
+                            int obs_dim, int act_dim, const char* kind);
 
 /// Appends an Mlp record to a stream.
 void write_mlp(BinaryWriter& writer, const Mlp& mlp, std::uint64_t obs_spec_hash,
