@@ -18,12 +18,12 @@ using common::ConfigError;
 using common::GaussianPolicy;
 using common::Mlp;
 using common::RowMatrix;
+using common::kHalfLog2Pi;
 
 namespace {
 
 constexpr char kPpoMagic[8] = {'M', 'A', 'C', 'T', 'P', 'P', 'O', '\0'};
 constexpr std::uint32_t kPpoFormatVersion = 1;
-constexpr float kHalfLog2Pi = 0.91893853320467274f;
 // Entropy of N(0, 1) per dimension: 0.5 log(2 pi e).
 constexpr float kGaussianEntropyOffset = 0.5f + kHalfLog2Pi;
 // PPO implementations start the mean head near zero (orthogonal init, gain 0.01).

@@ -18,13 +18,13 @@ using common::ConfigError;
 using common::GaussianPolicy;
 using common::Mlp;
 using common::RowMatrix;
+using common::kHalfLog2Pi;
+using common::kLog2;
 
 namespace {
 
 constexpr char kSacMagic[8] = {'M', 'A', 'C', 'T', 'S', 'A', 'C', '\0'};
 constexpr std::uint32_t kSacFormatVersion = 1;
-constexpr float kHalfLog2Pi = 0.91893853320467274f;
-constexpr float kLog2 = 0.69314718055994531f;
 
 std::vector<int> critic_sizes(int obs_dim, int act_dim, const std::vector<int>& hidden) {
   std::vector<int> sizes;

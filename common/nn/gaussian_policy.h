@@ -77,19 +77,21 @@ class GaussianPolicy {
   mutable PolicyWorkspace scratch_;
 };
 
+/// log 2 and 0.5 log(2 pi), for the log-densities below and their batched twins.
+inline constexpr float kLog2 = 0.69314718055994531f;
+inline constexpr float kHalfLog2Pi = 0.91893853320467274f;
+
 /// softplus(x) = log(1 + e^x), without overflow.
 inline float softplus(float x) { return std::fmax(x, 0.0f) + std::log1p(std::exp(-std::fabs(x))); }
 
 /// log(1 - tanh(u)^2) in the numerically stable form 2 (log 2 - u - softplus(-2u)).
 inline float log1m_tanh_squared(float u) {
-  constexpr float kLog2 = 0.69314718055994531f;
   return 2.0f * (kLog2 - u - softplus(-2.0f * u));
 }
 
 /// One dimension of log pi: the log-density, at a = tanh(u), of the tanh of
 /// N(mean, exp(log_std)^2). u is the pre-squash value (any real).
 inline float squashed_gaussian_log_prob(float u, float mean, float log_std) {
-  constexpr float kHalfLog2Pi = 0.91893853320467274f;
   const float z = (u - mean) * std::exp(-log_std);
   return -0.5f * z * z - log_std - kHalfLog2Pi - log1m_tanh_squared(u);
 }
