@@ -72,7 +72,7 @@ inline bool violates(const OrcaLine& line, Vec2 v) { return det(line.direction, 
 }  // namespace
 
 Vec2 around_discs(Vec2 preferred, double goal_distance, std::span<const OrcaDisc> discs,
-                  double clearance) {
+                  double clearance, double roundabout_share) {
   const double speed = norm(preferred);
   if (speed <= 0.0) return preferred;
   Vec2 direction = preferred / speed;
@@ -89,7 +89,13 @@ Vec2 around_discs(Vec2 preferred, double goal_distance, std::span<const OrcaDisc
       if (along <= 0.0 || along - radius > goal_distance) continue;  // behind, or past the goal
       const double across = det(direction, disc.position);            // > 0: disc to the left
       if (std::abs(across) >= radius) continue;                       // the ray misses it
-      if (side == 0) side = across >= 0.0 ? -1 : 1;                   // pass on the far side; right on ties
+      if (side == 0) {
+        // Nearly head-on: the roundabout rule (turn right, keep the disc on
+        // the left), the same for every agent, so two agents detouring one
+        // disc from opposite sides never meet head-on beside it. Otherwise
+        // pass on the far side; right on ties.
+        side = std::abs(across) < roundabout_share * radius ? -1 : (across >= 0.0 ? -1 : 1);
+      }
       // Rotate onto the tangent of the inflated disc on `side`.
       const double half_angle = std::asin(radius / distance);
       const double bearing = std::atan2(disc.position.y, disc.position.x) + side * half_angle;
@@ -258,6 +264,7 @@ void OrcaConfig::validate(const std::string& context) const {
   require_positive(context, "slow_radius", slow_radius);
   require_in_range(context, "deadlock_bias", deadlock_bias, 0.0, 1.0);
   require_non_negative(context, "detour_clearance", detour_clearance);
+  require_in_range(context, "roundabout_share", roundabout_share, 0.0, 1.0);
   drive.validate(context + ".drive");
 }
 
@@ -273,6 +280,7 @@ OrcaConfig orca_config_from_yaml(FieldReader& reader) {
   reader.read("slow_radius", c.slow_radius);
   reader.read("deadlock_bias", c.deadlock_bias);
   reader.read("detour_clearance", c.detour_clearance);
+  reader.read("roundabout_share", c.roundabout_share);
   read_drive_config(reader, c.drive);
   reader.finish();
   c.validate(reader.context());
@@ -335,7 +343,8 @@ Vec2 OrcaPolicy::holonomic_velocity(const ObservationView& observation) {
   if (goal_distance > 0.0) {
     preferred = (v_max * std::min(1.0, goal_distance / config_.slow_radius) / goal_distance) * goal;
   }
-  preferred = around_discs(preferred, goal_distance, discs_, agent_radius_ + config_.detour_clearance);
+  preferred = around_discs(preferred, goal_distance, discs_, agent_radius_ + config_.detour_clearance,
+                           config_.roundabout_share);
   if (!neighbours_.empty()) preferred = preferred + config_.deadlock_bias * right_perp(preferred);
   agent.preferred_velocity = preferred;
 

@@ -113,9 +113,12 @@ Vec2 orca_velocity(const OrcaAgent& agent, std::span<const OrcaNeighbour> neighb
 /// The preferred velocity turned onto the tangent of the first disc (inflated
 /// by `clearance`, metres) that the segment of length goal_distance along it
 /// crosses, on the side away from the disc centre (right on ties), repeated for
-/// discs the new direction crosses, keeping the side. Same speed.
+/// discs the new direction crosses, keeping the side. Same speed. When the
+/// first blocking disc's centre lies within roundabout_share * (inflated
+/// radius) of the line, the side is right whatever the geometry (a roundabout
+/// rule, counter-clockwise around the disc); 0 disables the rule.
 Vec2 around_discs(Vec2 preferred, double goal_distance, std::span<const OrcaDisc> discs,
-                  double clearance);
+                  double clearance, double roundabout_share = 0.0);
 
 struct OrcaConfig {
   /// Neighbours farther than this (centre distance) are ignored, metres; in
@@ -146,6 +149,12 @@ struct OrcaConfig {
   /// velocity aims at the tangent of that inflated disc instead (ORCA is a
   /// local method; RVO2 takes preferred velocities from a roadmap), metres, >= 0.
   double detour_clearance = 0.02;
+  /// Detour side for nearly head-on cylinders (see around_discs): when the
+  /// line to the goal passes within this share of the inflated radius of the
+  /// cylinder's centre, every agent passes it counter-clockwise, in [0, 1];
+  /// 0 = always the far side. Measured (docs/BASELINES.md): 0 leaves 5% of
+  /// 5-agent and 18% of 10-agent evaluation episodes deadlocked, 0.5 none.
+  double roundabout_share = 0.5;
   DriveConfig drive;
 
   /// Throws ConfigError naming `context`.field on the first bad field.

@@ -30,6 +30,7 @@ orca:
   slow_radius: 0.05           # m; preferred speed falls linearly inside this goal distance
   deadlock_bias: 0.1          # share of the preferred velocity added to its right when neighbours are near
   detour_clearance: 0.02      # m; preferred velocity aims at the tangent of a blocking cylinder (+ this)
+  roundabout_share: 0.5       # nearly head-on cylinders (line within this share of the radius) are passed counter-clockwise; 0 = far side
   drive:
     heading_gain: 4.0         # 1/s
     min_speed: 0.0001         # m/s

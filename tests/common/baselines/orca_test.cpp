@@ -152,6 +152,13 @@ TEST(OrcaTest, PreferredVelocityDetoursAroundBlockingDiscs) {
   EXPECT_EQ(p.y, 0.0);
   p = around_discs({0.14, 0.0}, 1.0, std::vector<OrcaDisc>{{{0.5, 0.3}, 0.1}}, 0.05);
   EXPECT_EQ(p.y, 0.0);
+  // Roundabout rule: a disc 0.02 m right of the line (inflated radius 0.15)
+  // is passed on the left without it, on the right with share 0.5 (0.02 <
+  // 0.075), and on the left again when it lies outside the share (0.1 > 0.075).
+  const std::vector<OrcaDisc> right_of_line = {{{0.5, -0.02}, 0.1}};
+  EXPECT_GT(around_discs({0.14, 0.0}, 1.0, right_of_line, 0.05, 0.0).y, 0.0);
+  EXPECT_LT(around_discs({0.14, 0.0}, 1.0, right_of_line, 0.05, 0.5).y, 0.0);
+  EXPECT_GT(around_discs({0.14, 0.0}, 1.0, std::vector<OrcaDisc>{{{0.5, -0.1}, 0.1}}, 0.05, 0.5).y, 0.0);
 }
 
 TEST(OrcaTest, ConfigValidationNamesTheField) {
@@ -188,6 +195,35 @@ TEST(OrcaTest, TwoAgentsHeadOnSwapWithoutDanger) {
   EXPECT_GT(outcome.min_agent_distance, config.danger.agent_distance);
   std::printf("head-on: %d steps, min centre distance %.4f m, extra distance %.3f m\n", m.steps,
               outcome.min_agent_distance, m.mean_extra_distance);
+}
+
+// Evaluation seed #21 of the 5-agent scenario (mact::actor::evaluation_seeds,
+// base 0xE7A1'0000'0000'0000): two agents whose lines to the goal pass almost
+// through the central cylinder detour it on the same (east) side from opposite
+// ends, under the far-side rule, and block each other there until the step
+// limit. The roundabout rule sends them round opposite sides.
+TEST(OrcaTest, RoundaboutRuleSolvesTheCentralCylinderDeadlock) {
+  ScenarioConfig config;
+  config.agents.num_agents = 5;  // the defaults are scenario_5.yaml's
+  const std::uint64_t seed = 0xE7A1'0000'0000'0000ULL + 21;
+  int far_side_successes = -1;
+  for (double share : {0.0, 0.5}) {
+    OrcaConfig orca;
+    orca.roundabout_share = share;
+    OrcaPolicy policy(config, orca);
+    const auto outcome = testing::run_episode(config, policy, seed);
+    int arrived = 0;
+    for (const auto& a : outcome.metrics.agents) arrived += a.arrived ? 1 : 0;
+    std::printf("roundabout_share %.1f: %d/5 arrived, %d steps, collisions %d\n", share, arrived,
+                outcome.metrics.steps, outcome.metrics.collisions);
+    if (share == 0.0) {
+      far_side_successes = arrived;
+    } else {
+      EXPECT_TRUE(outcome.metrics.success);
+      EXPECT_EQ(outcome.metrics.collisions, 0);
+    }
+  }
+  EXPECT_LT(far_side_successes, 5);  // the case really is the deadlock
 }
 
 TEST(OrcaTest, SingleAgentReachesItsGoal) {
