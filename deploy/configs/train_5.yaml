@@ -29,3 +29,10 @@ mixup:
   enabled: true
   initial_beta: 1.0
   adapt_beta: true
+energy_model:
+  # The discriminator's f(s,a) -> (s', r, d); the library default is the
+  # reference's 256 x 256. 128 x 128 makes MACT 1.2x faster per env step and,
+  # while beta stays at its bound of 1 (the measured energy is far below
+  # beta_solver.tolerance; docs/RESULTS.md), trains bit-identical policies:
+  # the learner's random draws do not depend on the energy model's width.
+  hidden_sizes: [128, 128]
