@@ -14,6 +14,7 @@ target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn PRIV
 # In-process trainer: simulator + learner + discriminator in one process.
 add_library(mact_local_trainer
   local_trainer.cpp
+  training_run.cpp
   learning_curve.cpp
 )
 add_library(mact::local_trainer ALIAS mact_local_trainer)

@@ -3,9 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <random>
@@ -17,6 +15,7 @@
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
 #include "learner/continuous_buffer.h"
+#include "learner/training_run.h"
 
 namespace mact::learner {
 
@@ -204,26 +203,13 @@ const Sac& LocalTrainer::sac() const { return impl_->sac; }
 
 void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;
-  namespace fs = std::filesystem;
-  fs::create_directories(config_.output_dir);
-  CurveWriter curve(config_.output_dir + "/curve.csv");
-
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-
   const int num_arenas = m.arenas.num_arenas();
+  TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, num_arenas,
+                  config_.progress_seconds);
   const int n = m.arenas.arena(0).num_agents();
   const int total = m.arenas.total_agents();
   const int obs_dim = m.obs_dim;
-  const auto eval_seeds = actor::evaluation_seeds(config_.eval_episodes);
   common::GaussianMeanPolicy eval_policy(m.sac.policy(), to_string(config_.algorithm));
-
-  // Episode k of arena a: id (a << 32) + k, seed derived from (seed, a, k).
-  std::vector<std::uint64_t> episodes_started(static_cast<std::size_t>(num_arenas), 1);
-  auto episode_id = [&](int arena) {
-    return (static_cast<std::uint64_t>(arena) << 32) + episodes_started[static_cast<std::size_t>(arena)];
-  };
 
   common::RowMatrix obs(total, obs_dim);
   common::RowMatrix actions(total, common::Arena::kActionDim);
@@ -233,23 +219,13 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   std::int64_t env_steps = 0;
   std::int64_t next_eval = 0;
   double update_credit = 0.0;
-  TrainingEpisodeCounter train_counter;
-  double last_progress = 0.0;
-  std::int64_t last_progress_steps = 0;
-  std::int64_t last_progress_updates = 0;
 
   auto evaluate_now = [&] {
-    const double t_eval = seconds();
-    const actor::EvaluationResult eval =
-        actor::evaluate(config_.scenario, eval_policy, eval_seeds, 16);
-    CurvePoint p = curve_point(eval.summary, env_steps, seconds(), m.updates);
+    CurvePoint p = run.evaluate(config_.scenario, eval_policy, env_steps, m.updates);
     p.beta = config_.algorithm == Algorithm::kMact ? m.beta : 0.0;
     p.energy = m.last_energy;
     p.alpha = m.sac.alpha();
-    train_counter.flush_into(p);
-    curve.write(p);
-    log_evaluation(p, p.wall_seconds - t_eval, fmt::format("beta {:.3f}", p.beta));
-    if (on_point) on_point(p);
+    run.record(p, fmt::format("beta {:.3f}", p.beta), on_point);
   };
 
   spdlog::info("training {} on {} agents x {} arenas, obs dim {}, budget {} env steps, seed {}",
@@ -282,7 +258,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
         const bool terminal = step.terminal[u] != 0;
         const bool episode_end = terminal || step.truncated[u] != 0 || arena_done;
         constexpr int kAct = common::Arena::kActionDim;
-        m.buffer.add_step(0, static_cast<std::uint32_t>(row), episode_id(k), t,
+        m.buffer.add_step(0, static_cast<std::uint32_t>(row), run.episode_id(k), t,
                           {obs.data() + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
                           {actions.data() + static_cast<std::ptrdiff_t>(row) * kAct, kAct}, step.reward[u], terminal,
                           {next_obs + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
@@ -290,14 +266,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
       }
     }
     env_steps += num_arenas;
-    for (int k = 0; k < num_arenas; ++k) {
-      common::Arena& arena = m.arenas.arena(k);
-      if (!arena.done()) continue;
-      const common::EpisodeMetrics metrics = arena.metrics();
-      train_counter.add(metrics.success);
-      const auto ku = static_cast<std::size_t>(k);
-      m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku), episodes_started[ku]++));
-    }
+    run.reset_finished(m.arenas);
     if (m.buffer.size() >= config_.learning_starts) {
       update_credit += config_.updates_per_env_step * num_arenas;
       while (update_credit >= 1.0) {
@@ -305,25 +274,21 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
         update_credit -= 1.0;
       }
     }
-    const double now = seconds();
-    if (now - last_progress >= config_.progress_seconds) {
-      const double dt = now - last_progress;
+    double steps_per_second = 0.0;
+    double updates_per_second = 0.0;
+    if (run.progress_due(env_steps, m.updates, steps_per_second, updates_per_second)) {
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  "
                    "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.2e}",
                    env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
-                   static_cast<double>(env_steps - last_progress_steps) / dt,
-                   static_cast<double>(m.updates - last_progress_updates) / dt, m.buffer.size(),
-                   m.last_stats.mean_q, m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
-      last_progress = now;
-      last_progress_steps = env_steps;
-      last_progress_updates = m.updates;
+                   steps_per_second, updates_per_second, m.buffer.size(), m.last_stats.mean_q,
+                   m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
     }
   }
   evaluate_now();
   m.sac.policy().save(config_.output_dir + "/policy.bin");
   m.sac.save_checkpoint(config_.output_dir + "/checkpoint.bin");
   spdlog::info("done: {} env steps, {} updates, {:.0f} s; wrote {}/curve.csv, policy.bin, checkpoint.bin",
-               env_steps, m.updates, seconds(), config_.output_dir);
+               env_steps, m.updates, run.seconds(), config_.output_dir);
 }
 
 }  // namespace mact::learner

@@ -3,9 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 
 #include "actor/evaluation.h"
@@ -14,6 +12,7 @@
 #include "common/sim/arena_batch.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
+#include "learner/training_run.h"
 
 namespace mact::learner {
 
@@ -133,40 +132,21 @@ const Ppo& PpoTrainer::ppo() const { return impl_->ppo; }
 
 void PpoTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;
-  namespace fs = std::filesystem;
-  fs::create_directories(config_.output_dir);
-  CurveWriter curve(config_.output_dir + "/curve.csv");
-
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  auto seconds = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
-
   const int num_arenas = m.arenas.num_arenas();
+  TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, num_arenas,
+                  config_.progress_seconds);
   const int n = m.arenas.arena(0).num_agents();
   const int total = m.total;
   const int obs_dim = m.obs_dim;
-  const auto eval_seeds = actor::evaluation_seeds(config_.eval_episodes);
   common::GaussianMeanPolicy eval_policy(m.ppo.policy(), "ppo");
-  std::vector<std::uint64_t> episodes_started(static_cast<std::size_t>(num_arenas), 1);
 
   std::int64_t env_steps = 0;
   std::int64_t next_eval = 0;
-  TrainingEpisodeCounter train_counter;
-  double last_progress = 0.0;
-  std::int64_t last_progress_steps = 0;
-  std::int64_t last_progress_updates = 0;
 
   auto evaluate_now = [&] {
-    const double t_eval = seconds();
-    const actor::EvaluationResult eval =
-        actor::evaluate(config_.scenario, eval_policy, eval_seeds, 16);
-    CurvePoint p = curve_point(eval.summary, env_steps, seconds(), m.ppo.gradient_steps());
+    CurvePoint p = run.evaluate(config_.scenario, eval_policy, env_steps, m.ppo.gradient_steps());
     p.alpha = config_.ppo.entropy_coef;
-    train_counter.flush_into(p);
-    curve.write(p);
-    log_evaluation(p, p.wall_seconds - t_eval,
-                   fmt::format("std {:.3f}", m.ppo.log_std().array().exp().mean()));
-    if (on_point) on_point(p);
+    run.record(p, fmt::format("std {:.3f}", m.ppo.log_std().array().exp().mean()), on_point);
   };
 
   spdlog::info("training ppo on {} agents x {} arenas, obs dim {}, rollout {} steps x {} samples, "
@@ -229,30 +209,17 @@ void PpoTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
       ro.steps_filled = t + 1;
       env_steps += num_arenas;
 
-      for (int k = 0; k < num_arenas; ++k) {
-        common::Arena& arena = m.arenas.arena(k);
-        if (!arena.done()) continue;
-        const common::EpisodeMetrics metrics = arena.metrics();
-        train_counter.add(metrics.success);
-        const auto ku = static_cast<std::size_t>(k);
-        m.arenas.reset(k, common::derive_seed(common::derive_seed(config_.seed, 100 + ku),
-                                              episodes_started[ku]++));
-      }
+      run.reset_finished(m.arenas);
 
-      const double now = seconds();
-      if (now - last_progress >= config_.progress_seconds) {
-        const double dt = now - last_progress;
+      double steps_per_second = 0.0;
+      double updates_per_second = 0.0;
+      if (run.progress_due(env_steps, m.ppo.gradient_steps(), steps_per_second, updates_per_second)) {
         const PpoStats& s = m.last_stats;
         spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  rollouts {}  "
                      "pi loss {:.4f}  v loss {:.3f}  kl {:.4f}  clip {:.3f}  ev {:.2f}  std {:.3f}",
                      env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
-                     static_cast<double>(env_steps - last_progress_steps) / dt,
-                     static_cast<double>(m.ppo.gradient_steps() - last_progress_updates) / dt, m.rollouts,
-                     s.policy_loss, s.value_loss, s.approx_kl, s.clip_fraction, s.explained_variance,
+                     steps_per_second, updates_per_second, m.rollouts, s.policy_loss, s.value_loss, s.approx_kl, s.clip_fraction, s.explained_variance,
                      s.std);
-        last_progress = now;
-        last_progress_steps = env_steps;
-        last_progress_updates = m.ppo.gradient_steps();
       }
     }
     if (stopped || ro.steps_filled == 0) break;
@@ -264,7 +231,7 @@ void PpoTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   m.ppo.save_checkpoint(config_.output_dir + "/checkpoint.bin");
   spdlog::info("done: {} env steps, {} rollouts, {} gradient steps, {:.0f} s; wrote {}/curve.csv, "
                "policy.bin, checkpoint.bin",
-               env_steps, m.rollouts, m.ppo.gradient_steps(), seconds(), config_.output_dir);
+               env_steps, m.rollouts, m.ppo.gradient_steps(), run.seconds(), config_.output_dir);
 }
 
 }  // namespace mact::learner

@@ -1,0 +1,67 @@
+#pragma once
+/// What every in-process trainer's run() shares (SAC/MACT and PPO): the output
+/// folder with its curve.csv, the wall clock, the evaluation protocol on the
+/// fixed evaluation seeds, the training arenas' episode resets (each arena
+/// its own seed sequence) with their success count, and the progress timer.
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/policy/policy.h"
+#include "common/sim/arena_batch.h"
+#include "common/sim/scenario_config.h"
+#include "learner/learning_curve.h"
+
+namespace mact::learner {
+
+class TrainingRun {
+ public:
+  /// Creates `output_dir` and its curve.csv (throws ConfigError when it cannot)
+  /// and starts the clock. `seed` is the run seed; `num_arenas` > 0.
+  TrainingRun(const std::string& output_dir, int eval_episodes, std::uint64_t seed, int num_arenas,
+              double progress_seconds);
+
+  /// Wall seconds since construction.
+  double seconds() const;
+
+  /// Runs the evaluation protocol (actor::evaluate, stop mode, deterministic
+  /// `policy`) and returns its curve point, with the training episodes counted
+  /// since the previous point. The caller adds its own fields, then record()s it.
+  CurvePoint evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
+                      std::int64_t env_steps, std::int64_t updates);
+  /// Appends `point` to curve.csv, logs it (with `extra` appended) and calls
+  /// `on_point` if set.
+  void record(const CurvePoint& point, const std::string& extra,
+              const std::function<void(const CurvePoint&)>& on_point);
+
+  /// Episode id of arena `arena`'s current episode: (arena << 32) + k, k >= 1.
+  std::uint64_t episode_id(int arena) const;
+  /// Counts every finished arena's episode and resets it: episode k of arena a
+  /// gets seed derive_seed(derive_seed(seed, 100 + a), k).
+  void reset_finished(common::ArenaBatch& arenas);
+
+  /// True at most once per progress interval; then `steps_per_second` and
+  /// `updates_per_second` are the rates since the previous time it was true.
+  bool progress_due(std::int64_t env_steps, std::int64_t updates, double& steps_per_second,
+                    double& updates_per_second);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  std::string output_dir_;
+  CurveWriter curve_;
+  Clock::time_point start_;
+  std::vector<std::uint64_t> eval_seeds_;
+  std::uint64_t seed_;
+  std::vector<std::uint64_t> episodes_started_;
+  TrainingEpisodeCounter episodes_;
+  double progress_seconds_;
+  double last_eval_seconds_ = 0.0;
+  double last_progress_ = 0.0;
+  std::int64_t last_progress_steps_ = 0;
+  std::int64_t last_progress_updates_ = 0;
+};
+
+}  // namespace mact::learner
