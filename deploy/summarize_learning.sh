@@ -7,8 +7,8 @@ cd "$(dirname "$0")/.."
 dir=${1:?usage: summarize_learning.sh RUN_DIR}
 summary="$dir/summary.md"
 {
-  echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps |"
-  echo "|---|---|---|---|---|---|---|---|---|"
+  echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps | first >= 95% success (env steps / wall s, per seed) |"
+  echo "|---|---|---|---|---|---|---|---|---|---|"
 } > "$summary"
 for n in 5 10; do
   specs=()
@@ -18,14 +18,16 @@ for n in 5 10; do
     # Final row of each seed's curve; mean over seeds.
     awk -F, -v n="$n" -v a="$a" '
       FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
-      { last[FILENAME] = $0; s = $col["success_rate"] + 0; if (s > best[FILENAME]) best[FILENAME] = s }
+      { last[FILENAME] = $0; s = $col["success_rate"] + 0; if (s > best[FILENAME]) best[FILENAME] = s
+        if (s >= 0.95 && !(FILENAME in first)) first[FILENAME] = sprintf("%dk / %.0f s", $col["env_steps"] / 1000, $col["wall_seconds"]) }
       END {
         k = 0
         for (f in last) { split(last[f], v, ","); k++
           succ += v[col["success_rate"]]; dang += v[col["danger_rate"]]; ret += v[col["eval_return"]]
-          wall += v[col["wall_seconds"]]; steps += v[col["env_steps"]]; bs += best[f] }
-        printf "| %d | %s | %d | %.1f%% | %.2f%% | %.1f | %.1f%% | %.0f | %.0f |\n", n, a, k,
-          100 * succ / k, 100 * dang / k, ret / k, 100 * bs / k, wall / k, steps / k
+          wall += v[col["wall_seconds"]]; steps += v[col["env_steps"]]; bs += best[f]
+          hits = hits (k > 1 ? ", " : "") (f in first ? first[f] : "never") }
+        printf "| %d | %s | %d | %.1f%% | %.2f%% | %.1f | %.1f%% | %.0f | %.0f | %s |\n", n, a, k,
+          100 * succ / k, 100 * dang / k, ret / k, 100 * bs / k, wall / k, steps / k, hits
       }' "$dir/${n}_${a}_s"*/curve.csv >> "$summary"
   done
   [ "${#specs[@]}" -gt 0 ] || continue
