@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# Curves and a summary table from the runs of deploy/run_learning.sh.
-#   deploy/summarize_learning.sh runs/learning
-# Writes <dir>/curves_<agents>_<metric>.png and <dir>/summary.md.
+# Curves and a summary table from the runs of deploy/run_learning.sh
+# (<agents>_<algorithm>_s<seed>/curve.csv under RUN_DIR).
+#   deploy/summarize_learning.sh RUN_DIR [OUT=RUN_DIR]
+# Writes OUT/curves_<agents>_<metric>.png and OUT/summary.md.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-dir=${1:?usage: summarize_learning.sh RUN_DIR}
-summary="$dir/summary.md"
+dir=${1:?usage: summarize_learning.sh RUN_DIR [OUT]}
+out=${2:-$dir}
+mkdir -p "$out"
+summary="$out/summary.md"
 {
   echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps | first >= 95% success (env steps / wall s, per seed) |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
@@ -32,26 +35,26 @@ for n in 5 10; do
   done
   [ "${#specs[@]}" -gt 0 ] || continue
   for metric in success_rate danger_rate eval_return; do
-    bash deploy/plot_curves.sh "$dir/curves_${n}_${metric}.png" "$metric" "${specs[@]}" > /dev/null
+    bash deploy/plot_curves.sh "$out/curves_${n}_${metric}.png" "$metric" "${specs[@]}" > /dev/null
   done
   # Env steps at which the seed-mean MACT curve first reaches SAC's final seed-mean success.
   if ls "$dir/${n}_sac_s"*/curve.csv "$dir/${n}_mact_s"*/curve.csv > /dev/null 2>&1; then
     mean_curve() { awk -F, 'FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
       { r = FNR - 1; x[r] = $col["env_steps"]; s[r] += $col["success_rate"]; ret[r] += $col["eval_return"]; k[r]++; if (r > m) m = r }
       END { for (r = 1; r <= m; r++) printf "%s %g %g\n", x[r], s[r] / k[r], ret[r] / k[r] }' "$@"; }
-    mean_curve "$dir/${n}_sac_s"*/curve.csv > "$dir/.sac_$n"
-    mean_curve "$dir/${n}_mact_s"*/curve.csv > "$dir/.mact_$n"
-    read -r sac_steps sac_final sac_return < <(tail -n 1 "$dir/.sac_$n")
-    hit=$(awk -v t="$sac_final" '$2 >= t { print $1; exit }' "$dir/.mact_$n")
-    hit_r=$(awk -v t="$sac_return" '$3 >= t { print $1; exit }' "$dir/.mact_$n")
+    mean_curve "$dir/${n}_sac_s"*/curve.csv > "$out/.sac_$n"
+    mean_curve "$dir/${n}_mact_s"*/curve.csv > "$out/.mact_$n"
+    read -r sac_steps sac_final sac_return < <(tail -n 1 "$out/.sac_$n")
+    hit=$(awk -v t="$sac_final" '$2 >= t { print $1; exit }' "$out/.mact_$n")
+    hit_r=$(awk -v t="$sac_return" '$3 >= t { print $1; exit }' "$out/.mact_$n")
     echo "" >> "$summary"
     echo "$n agents: SAC's final mean success $(awk -v v="$sac_final" 'BEGIN{printf "%.1f%%", 100*v}') at $sac_steps env steps;" \
       "MACT's mean curve first reaches it at ${hit:-no point within the budget} env steps" \
       "$( [ -n "${hit:-}" ] && awk -v h="$hit" -v s="$sac_steps" 'BEGIN{printf "(%.0f%% of SAC'"'"'s steps)", 100*h/s}')," \
       "and SAC's final return $(printf %.1f "$sac_return") at ${hit_r:-no point within the budget}" \
       "$( [ -n "${hit_r:-}" ] && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "env steps (%.0f%%)", 100*h/s}')." >> "$summary"
-    rm -f "$dir/.sac_$n" "$dir/.mact_$n"
+    rm -f "$out/.sac_$n" "$out/.mact_$n"
   fi
 done
-echo "summarize_learning: wrote $summary and $dir/curves_*.png"
+echo "summarize_learning: wrote $summary and $out/curves_*.png"
 cat "$summary"

@@ -7,8 +7,10 @@
 #   deploy/table1.sh [RUN_DIR=runs/learning] [OUT=runs/table1] [EPISODES=50]
 #
 # Writes OUT/scenario_<n>/results.{csv,md,json} (one row per policy and seed),
-# OUT/table1.md (methods: mean over seeds, min..max spread, seed count) and a
-# trajectory figure per scenario (evaluation seed index 0).
+# OUT/table1.md (methods: mean over seeds, min..max spread, seed count), a
+# trajectory figure per scenario (evaluation seed index 0; the paper's Fig. 4)
+# and, from the runs' curve.csv files, the learning curves (Fig. 3) and their
+# summary (deploy/summarize_learning.sh RUN_DIR OUT).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 run_dir=${1:-runs/learning}; out=${2:-runs/table1}; episodes=${3:-50}
@@ -60,5 +62,8 @@ done
   echo "extra distance and extra steps only over the episodes that every listed policy (every seed) solved"
   echo "on that scenario (column 'common episodes'). Learned methods: mean over training seeds, (min..max)."
 } >> "$table"
-echo "table1: wrote $table"
+if ls "$run_dir"/*_s*/curve.csv > /dev/null 2>&1; then
+  bash deploy/summarize_learning.sh "$run_dir" "$out" > /dev/null
+fi
+echo "table1: wrote $table, $out/scenario_*/trajectory_*.png and (from curve.csv) $out/curves_*.png, $out/summary.md"
 cat "$table"
