@@ -36,6 +36,9 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   for (const auto& e : episodes) {
     s.success_rate += e.success ? 1.0 : 0.0;
     s.danger_rate += e.danger_rate;
+    s.danger_rate_agents += e.danger_rate_agents;
+    s.danger_rate_obstacles += e.danger_rate_obstacles;
+    s.danger_rate_walls += e.danger_rate_walls;
     s.collisions += e.collisions;
     s.mean_return += e.mean_return;
     for (const auto& a : e.agents) {
@@ -55,6 +58,9 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   const double n = static_cast<double>(episodes.size());
   s.success_rate /= n;
   s.danger_rate /= n;
+  s.danger_rate_agents /= n;
+  s.danger_rate_obstacles /= n;
+  s.danger_rate_walls /= n;
   s.collisions /= n;
   s.mean_return /= n;
   s.path_length /= std::max(1, total_agents);

@@ -28,6 +28,10 @@ struct EvaluationSummary {
   int episodes = 0;
   double success_rate = 0.0;         ///< share of episodes where every agent arrived
   double danger_rate = 0.0;          ///< mean of per-episode danger-state rates
+  /// The same by what the agents were in danger with (EpisodeMetrics).
+  double danger_rate_agents = 0.0;
+  double danger_rate_obstacles = 0.0;
+  double danger_rate_walls = 0.0;
   double collisions = 0.0;           ///< mean entries into a danger state per episode
   double mean_return = 0.0;          ///< mean episode return per agent
   double extra_distance = 0.0;       ///< mean over arrived agents, metres

@@ -91,6 +91,9 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
       row.episodes = all.episodes;
       row.success_rate = all.success_rate;
       row.danger_rate = all.danger_rate;
+      row.danger_rate_agents = all.danger_rate_agents;
+      row.danger_rate_obstacles = all.danger_rate_obstacles;
+      row.danger_rate_walls = all.danger_rate_walls;
       row.collisions = all.collisions;
       row.common_episodes = static_cast<int>(common.size());
       row.wall_seconds = p.wall_seconds;
@@ -134,14 +137,16 @@ std::string format_markdown(std::span<const ReportRow> rows) {
   std::ostringstream out;
   out << "| scenario | policy | N | episodes | success | danger-state rate | collisions / episode | "
          "common episodes | extra distance (m) | extra steps | path length (m) | time to goal, last "
-         "agent (s) |\n";
-  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "agent (s) | danger with agents / obstacles / walls |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ReportRow& r : rows) {
     out << "| " << r.scenario << " | " << r.policy << " | " << r.num_agents << " | " << r.episodes
         << " | " << fixed(r.success_rate, 3) << " | " << fixed(r.danger_rate, 4) << " | "
         << fixed(r.collisions, 2) << " | " << r.common_episodes << " | "
         << fixed(r.extra_distance, 3) << " | " << fixed(r.extra_steps, 1) << " | "
-        << fixed(r.path_length, 3) << " | " << fixed(r.last_arrival_time, 2) << " |\n";
+        << fixed(r.path_length, 3) << " | " << fixed(r.last_arrival_time, 2) << " | "
+        << fixed(r.danger_rate_agents, 4) << " / " << fixed(r.danger_rate_obstacles, 4) << " / "
+        << fixed(r.danger_rate_walls, 4) << " |\n";
   }
   out << "\n" << common_note(rows) << "\n";
   return out.str();
@@ -150,7 +155,8 @@ std::string format_markdown(std::span<const ReportRow> rows) {
 std::string format_csv(std::span<const ReportRow> rows) {
   std::ostringstream out;
   out << "scenario,policy,num_agents,episodes,success_rate,danger_rate,collisions,common_episodes,"
-         "extra_distance,extra_steps,path_length,last_arrival_time,wall_seconds\n";
+         "extra_distance,extra_steps,path_length,last_arrival_time,wall_seconds,"
+         "danger_rate_agents,danger_rate_obstacles,danger_rate_walls\n";
   for (const ReportRow& r : rows) {
     out << r.scenario << ',' << r.policy << ',' << r.num_agents << ',' << r.episodes << ','
         << json_number(r.success_rate) << ',' << json_number(r.danger_rate) << ','
@@ -159,7 +165,8 @@ std::string format_csv(std::span<const ReportRow> rows) {
         << (std::isfinite(r.extra_steps) ? json_number(r.extra_steps) : "") << ','
         << (std::isfinite(r.path_length) ? json_number(r.path_length) : "") << ','
         << (std::isfinite(r.last_arrival_time) ? json_number(r.last_arrival_time) : "") << ','
-        << json_number(r.wall_seconds) << '\n';
+        << json_number(r.wall_seconds) << ',' << json_number(r.danger_rate_agents) << ','
+        << json_number(r.danger_rate_obstacles) << ',' << json_number(r.danger_rate_walls) << '\n';
   }
   return out.str();
 }
@@ -173,6 +180,9 @@ std::string format_json(std::span<const ReportRow> rows) {
         << ", \"num_agents\": " << r.num_agents << ", \"episodes\": " << r.episodes
         << ", \"success_rate\": " << json_number(r.success_rate)
         << ", \"danger_rate\": " << json_number(r.danger_rate)
+        << ", \"danger_rate_agents\": " << json_number(r.danger_rate_agents)
+        << ", \"danger_rate_obstacles\": " << json_number(r.danger_rate_obstacles)
+        << ", \"danger_rate_walls\": " << json_number(r.danger_rate_walls)
         << ", \"collisions\": " << json_number(r.collisions)
         << ", \"common_episodes\": " << r.common_episodes
         << ", \"extra_distance\": " << json_number(r.extra_distance)
@@ -189,7 +199,8 @@ std::string format_json(std::span<const ReportRow> rows) {
 std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations) {
   std::ostringstream out;
   out << "scenario,policy,seed,success,steps,arrived,collisions,danger_rate,mean_path_length,"
-         "mean_extra_distance,mean_extra_steps,mean_return,last_arrival_time\n";
+         "mean_extra_distance,mean_extra_steps,mean_return,last_arrival_time,danger_rate_agents,"
+         "danger_rate_obstacles,danger_rate_walls\n";
   for (const ScenarioEvaluation& s : evaluations) {
     for (const PolicyEvaluation& p : s.policies) {
       for (std::size_t e = 0; e < p.result.episodes.size(); ++e) {
@@ -198,7 +209,9 @@ std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations)
             << ',' << m.steps << ',' << m.num_arrived << ',' << m.collisions << ','
             << json_number(m.danger_rate) << ',' << json_number(m.mean_path_length) << ','
             << json_number(m.mean_extra_distance) << ',' << json_number(m.mean_extra_steps) << ','
-            << json_number(m.mean_return) << ',' << json_number(m.last_arrival_time) << '\n';
+            << json_number(m.mean_return) << ',' << json_number(m.last_arrival_time) << ','
+            << json_number(m.danger_rate_agents) << ',' << json_number(m.danger_rate_obstacles) << ','
+            << json_number(m.danger_rate_walls) << '\n';
       }
     }
   }

@@ -40,6 +40,10 @@ struct ReportRow {
   /// Over all episodes.
   double success_rate = 0.0;
   double danger_rate = 0.0;
+  /// danger_rate by what the agents were in danger with (a step can count in several).
+  double danger_rate_agents = 0.0;
+  double danger_rate_obstacles = 0.0;
+  double danger_rate_walls = 0.0;
   double collisions = 0.0;  ///< entries into a danger state per episode
   /// Episodes of this scenario that every compared policy solved; the four
   /// fields below are means over them (NaN when there is none).

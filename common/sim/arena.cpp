@@ -55,6 +55,7 @@ struct Arena::Impl {
     result.truncated.assign(un, 0);
     result.active_before.assign(un, 0);
     result.danger.assign(un, 0);
+    result.danger_kinds.assign(un, 0);
     result.collisions.assign(un, 0);
     result.arrived.assign(un, 0);
   }
@@ -156,6 +157,7 @@ struct Arena::Impl {
     std::fill(result.truncated.begin(), result.truncated.end(), 0);
     std::fill(result.active_before.begin(), result.active_before.end(), 0);
     std::fill(result.danger.begin(), result.danger.end(), 0);
+    std::fill(result.danger_kinds.begin(), result.danger_kinds.end(), 0);
     std::fill(result.collisions.begin(), result.collisions.end(), 0);
     std::fill(result.arrived.begin(), result.arrived.end(), 0);
     step_count = 0;
@@ -224,6 +226,7 @@ struct Arena::Impl {
       if (!acted) {
         result.reward[i] = 0.0F;
         result.danger[i] = 0;
+        result.danger_kinds[i] = 0;
         result.collisions[i] = 0;
         result.arrived[i] = arrived[i];
         continue;
@@ -231,9 +234,11 @@ struct Arena::Impl {
       const double previous = goal_distance[i];
       const double d = std::hypot(goals[i].x - positions[i].x, goals[i].y - positions[i].y);
       goal_distance[i] = d;
-      const int collisions = count_collisions(config, positions, static_cast<int>(i));
+      const CollisionCounts counts = count_collisions_by_kind(config, positions, static_cast<int>(i));
+      const int collisions = counts.total();
       result.collisions[i] = collisions;
       result.danger[i] = collisions > 0 ? 1 : 0;
+      result.danger_kinds[i] = danger_kinds(counts);
       result.reward[i] = static_cast<float>(
           compute_reward(config.reward, arrival_radius, {previous, d, collisions}));
       if (d < arrival_radius && !arrived[i]) {
@@ -262,7 +267,7 @@ struct Arena::Impl {
       }
     }
     for (std::size_t i = 0; i < n; ++i) any_truncated = any_truncated || result.truncated[i];
-    recorder.record_step(positions, result.active_before, result.danger, result.arrived,
+    recorder.record_step(positions, result.active_before, result.danger_kinds, result.arrived,
                          result.reward);
     build_observations();
   }

@@ -40,6 +40,8 @@ struct StepResult {
   std::vector<std::uint8_t> active_before;
   /// 1 if the agent ended the step in a danger state (collisions > 0).
   std::vector<std::uint8_t> danger;
+  /// What it is in danger with: a DangerKind mask (common/sim/reward.h), 0 = none.
+  std::vector<std::uint8_t> danger_kinds;
   /// Collisions after the step (agents + obstacles + walls in danger range).
   std::vector<int> collisions;
   /// 1 if the agent has arrived at this step or before.

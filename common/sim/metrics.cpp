@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "common/check.h"
+#include "common/sim/reward.h"
 
 namespace mact::common {
 
@@ -46,6 +47,9 @@ void EpisodeRecorder::record_step(std::span<const Vec2> positions,
     ++m.steps_before_arrival;
     const bool in_danger = danger[i] != 0;
     if (in_danger) ++m.danger_steps;
+    if (danger[i] & kDangerAgent) ++m.danger_steps_agents;
+    if (danger[i] & kDangerObstacle) ++m.danger_steps_obstacles;
+    if (danger[i] & kDangerWall) ++m.danger_steps_walls;
     if (in_danger && !s.was_in_danger) ++m.collisions;
     s.was_in_danger = in_danger;
     if (arrived[i]) {
@@ -60,6 +64,9 @@ EpisodeMetrics EpisodeRecorder::metrics() const {
   e.steps = steps_;
   e.agents = agents_;
   long long danger_steps = 0;
+  long long danger_agents = 0;
+  long long danger_obstacles = 0;
+  long long danger_walls = 0;
   long long steps_before_arrival = 0;
   double sum_path = 0.0;
   double sum_extra_distance = 0.0;
@@ -78,6 +85,9 @@ EpisodeMetrics EpisodeRecorder::metrics() const {
       last_arrival = std::max(last_arrival, m.steps_to_arrival);
     }
     danger_steps += m.danger_steps;
+    danger_agents += m.danger_steps_agents;
+    danger_obstacles += m.danger_steps_obstacles;
+    danger_walls += m.danger_steps_walls;
     steps_before_arrival += m.steps_before_arrival;
     e.collisions += m.collisions;
     sum_return += m.episode_return;
@@ -85,9 +95,15 @@ EpisodeMetrics EpisodeRecorder::metrics() const {
   const int n = static_cast<int>(e.agents.size());
   e.success = n > 0 && e.num_arrived == n;
   e.last_arrival_time = e.success ? last_arrival * dt_ : -1.0;
-  e.danger_rate = steps_before_arrival > 0
-                      ? static_cast<double>(danger_steps) / static_cast<double>(steps_before_arrival)
-                      : 0.0;
+  auto rate = [&](long long steps) {
+    return steps_before_arrival > 0
+               ? static_cast<double>(steps) / static_cast<double>(steps_before_arrival)
+               : 0.0;
+  };
+  e.danger_rate = rate(danger_steps);
+  e.danger_rate_agents = rate(danger_agents);
+  e.danger_rate_obstacles = rate(danger_obstacles);
+  e.danger_rate_walls = rate(danger_walls);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   e.mean_path_length = e.num_arrived > 0 ? sum_path / e.num_arrived : nan;
   e.mean_extra_distance = e.num_arrived > 0 ? sum_extra_distance / e.num_arrived : nan;

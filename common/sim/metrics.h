@@ -30,6 +30,11 @@ struct AgentMetrics {
   int steps_before_arrival = 0;
   /// Of those, steps that ended in a danger state.
   int danger_steps = 0;
+  /// Of the danger steps, those in danger with another agent, an obstacle, a
+  /// wall (a step can count in several).
+  int danger_steps_agents = 0;
+  int danger_steps_obstacles = 0;
+  int danger_steps_walls = 0;
   /// Entries into a danger state (not steps in it) before arrival.
   int collisions = 0;
   /// Sum of the agent's rewards over the steps it acted in.
@@ -46,6 +51,11 @@ struct EpisodeMetrics {
   double last_arrival_time = -1.0;
   /// Sum of danger steps / sum of steps before arrival, over all agents.
   double danger_rate = 0.0;
+  /// The same with only the danger steps of one kind (agents, obstacles,
+  /// walls); they add up to at least danger_rate.
+  double danger_rate_agents = 0.0;
+  double danger_rate_obstacles = 0.0;
+  double danger_rate_walls = 0.0;
   /// Sum of collision entries over all agents.
   int collisions = 0;
   /// Means over ARRIVED agents (NaN if none arrived): metres, metres, steps.
@@ -66,7 +76,8 @@ class EpisodeRecorder {
 
   /// Records one step, with per-agent values AFTER the step:
   /// `positions` centres (metres); `acted` 1 if the agent acted in this step
-  /// (stop mode: 0 after its arrival step); `danger` 1 if in a danger state;
+  /// (stop mode: 0 after its arrival step); `danger` non-zero if in a danger
+  /// state, a DangerKind mask (common/sim/reward.h; 1 = with an agent);
   /// `arrived` 1 if it has arrived at this step or before; `rewards` for this
   /// step (ignored where acted is 0).
   void record_step(std::span<const Vec2> positions, std::span<const std::uint8_t> acted,

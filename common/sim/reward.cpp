@@ -11,30 +11,43 @@ double compute_reward(const RewardConfig& reward, double arrival_radius, const R
   return r;
 }
 
+std::uint8_t danger_kinds(const CollisionCounts& counts) {
+  std::uint8_t mask = 0;
+  if (counts.agents > 0) mask |= kDangerAgent;
+  if (counts.obstacles > 0) mask |= kDangerObstacle;
+  if (counts.walls > 0) mask |= kDangerWall;
+  return mask;
+}
+
 int count_collisions(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
                      int self_index) {
+  return count_collisions_by_kind(config, agent_positions, self_index).total();
+}
+
+CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
+                                         std::span<const Vec2> agent_positions, int self_index) {
   const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
   const int num_agents = static_cast<int>(agent_positions.size());
-  int collisions = 0;
+  CollisionCounts collisions;
   const double agent_d2 = config.danger.agent_distance * config.danger.agent_distance;
   for (int j = 0; j < num_agents; ++j) {
     if (j == self_index) continue;
     const double dx = agent_positions[static_cast<std::size_t>(j)].x - position.x;
     const double dy = agent_positions[static_cast<std::size_t>(j)].y - position.y;
-    if (dx * dx + dy * dy < agent_d2) ++collisions;
+    if (dx * dx + dy * dy < agent_d2) ++collisions.agents;
   }
   const double obstacle_d2 = config.danger.obstacle_distance * config.danger.obstacle_distance;
   for (const Obstacle& o : config.arena.obstacles) {
     const double dx = o.x - position.x;
     const double dy = o.y - position.y;
-    if (dx * dx + dy * dy < obstacle_d2) ++collisions;
+    if (dx * dx + dy * dy < obstacle_d2) ++collisions.obstacles;
   }
   const double touch = config.agents.radius + config.danger.wall_contact_margin;
   const double h = config.arena.half_size;
-  if (h - position.x <= touch) ++collisions;
-  if (h + position.x <= touch) ++collisions;
-  if (h - position.y <= touch) ++collisions;
-  if (h + position.y <= touch) ++collisions;
+  if (h - position.x <= touch) ++collisions.walls;
+  if (h + position.x <= touch) ++collisions.walls;
+  if (h - position.y <= touch) ++collisions.walls;
+  if (h + position.y <= touch) ++collisions.walls;
   return collisions;
 }
 

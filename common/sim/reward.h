@@ -1,6 +1,7 @@
 #pragma once
 /// Eq. 5 of the paper as a pure function of one agent's step.
 
+#include <cstdint>
 #include <span>
 
 #include "common/sim/scenario_config.h"
@@ -24,8 +25,26 @@ struct RewardInput {
 /// mode an agent has no step after its arrival step, so it is paid once.
 double compute_reward(const RewardConfig& reward, double arrival_radius, const RewardInput& step);
 
-/// Number of collisions of agent `self_index` among `agent_positions` (centres,
-/// metres), as defined for RewardInput::collisions.
+/// Collisions of one agent by what it is in danger with.
+struct CollisionCounts {
+  int agents = 0;     ///< other agents within danger.agent_distance
+  int obstacles = 0;  ///< cylinders within danger.obstacle_distance
+  int walls = 0;      ///< walls touched
+  int total() const { return agents + obstacles + walls; }
+};
+
+/// Bits of a danger-kind mask (StepResult::danger_kinds): 0 = no danger.
+enum DangerKind : std::uint8_t { kDangerAgent = 1, kDangerObstacle = 2, kDangerWall = 4 };
+
+/// The mask of the kinds with a non-zero count.
+std::uint8_t danger_kinds(const CollisionCounts& counts);
+
+/// Collisions of agent `self_index` among `agent_positions` (centres, metres),
+/// by kind; total() is RewardInput::collisions.
+CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
+                                         std::span<const Vec2> agent_positions, int self_index);
+
+/// count_collisions_by_kind(...).total().
 int count_collisions(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
                      int self_index);
 

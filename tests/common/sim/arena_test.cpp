@@ -11,6 +11,7 @@
 
 #include "common/sim/arena_batch.h"
 #include "common/sim/go_to_goal.h"
+#include "common/sim/reward.h"
 #include "common/util/rng.h"
 
 namespace mact::common {
@@ -348,12 +349,16 @@ TEST(ArenaTest, CollisionsAreCountedAndPenalised) {
       collided = true;
       EXPECT_EQ(r.collisions[0], 1);
       EXPECT_EQ(r.danger[1], 1);
+      EXPECT_EQ(r.danger_kinds[0], kDangerAgent);
       // Progress this step is at most v_max dt = 4.48 mm (0.448), minus 0.35.
       EXPECT_LT(r.reward[0], 0.448F - 0.35F + 1e-3F);
     }
   }
   EXPECT_TRUE(collided);
   EXPECT_EQ(arena.metrics().collisions, 2);
+  EXPECT_GT(arena.metrics().danger_rate_agents, 0.0);
+  EXPECT_EQ(arena.metrics().danger_rate_agents, arena.metrics().danger_rate);
+  EXPECT_EQ(arena.metrics().danger_rate_obstacles, 0.0);
 }
 
 TEST(ArenaBatchTest, GathersObservationsAndStepsEveryArena) {

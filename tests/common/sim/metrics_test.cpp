@@ -22,7 +22,8 @@ TEST(EpisodeRecorderTest, HandBuiltTrajectory) {
   // Agent 1: 0.3 m of its 0.4 m, never arrives.
   const std::vector<Vec2> a1 = {{1.0, 0.1}, {1.0, 0.2}, {1.0, 0.2}, {1.0, 0.2},
                                 {1.0, 0.3}, {1.0, 0.3}, {1.0, 0.3}};
-  const std::vector<int> d1 = {1, 0, 1, 1, 0, 0, 1};
+  // DangerKind masks: obstacle, -, agent + obstacle, wall, -, -, agent.
+  const std::vector<int> d1 = {2, 0, 3, 4, 0, 0, 1};
 
   EpisodeRecorder recorder;
   recorder.begin(starts, goals, kVmax, kDt);
@@ -57,6 +58,11 @@ TEST(EpisodeRecorderTest, HandBuiltTrajectory) {
   EXPECT_EQ(m1.steps_before_arrival, 7);
   EXPECT_EQ(m1.danger_steps, 4);
   EXPECT_EQ(m1.collisions, 3);  // entries at steps 1, 3 and 7
+  EXPECT_EQ(m1.danger_steps_agents, 2);
+  EXPECT_EQ(m1.danger_steps_obstacles, 2);
+  EXPECT_EQ(m1.danger_steps_walls, 1);
+  EXPECT_EQ(m0.danger_steps_agents, 3);  // d0 = 1: danger with an agent
+  EXPECT_EQ(m0.danger_steps_obstacles, 0);
   EXPECT_NEAR(m1.episode_return, -3.5, 1e-9);
 
   EXPECT_FALSE(m.success);
@@ -64,6 +70,9 @@ TEST(EpisodeRecorderTest, HandBuiltTrajectory) {
   EXPECT_EQ(m.num_arrived, 1);
   EXPECT_DOUBLE_EQ(m.last_arrival_time, -1.0);
   EXPECT_NEAR(m.danger_rate, 7.0 / 12.0, 1e-12);
+  EXPECT_NEAR(m.danger_rate_agents, 5.0 / 12.0, 1e-12);  // step 3 of agent 1 counts as both
+  EXPECT_NEAR(m.danger_rate_obstacles, 2.0 / 12.0, 1e-12);
+  EXPECT_NEAR(m.danger_rate_walls, 1.0 / 12.0, 1e-12);
   EXPECT_EQ(m.collisions, 5);
   EXPECT_NEAR(m.mean_path_length, 0.5, 1e-12);
   EXPECT_NEAR(m.mean_extra_distance, 0.2, 1e-12);

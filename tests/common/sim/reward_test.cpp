@@ -36,9 +36,17 @@ TEST(RewardTest, CollisionCountCoversAgentsObstaclesAndWalls) {
   std::vector<Vec2> p = {{0.14, 0.0}, {0.21, 0.0}, {0.14, 0.09}};
   EXPECT_EQ(count_collisions(c, p, 0), 2);
   EXPECT_EQ(count_collisions(c, p, 2), 0);  // 0.09 from agent 0, 0.1140 from agent 1, 0.166 from obstacle
+  const CollisionCounts k0 = count_collisions_by_kind(c, p, 0);
+  EXPECT_EQ(k0.agents, 1);
+  EXPECT_EQ(k0.obstacles, 1);
+  EXPECT_EQ(k0.walls, 0);
+  EXPECT_EQ(danger_kinds(k0), kDangerAgent | kDangerObstacle);
+  EXPECT_EQ(danger_kinds(count_collisions_by_kind(c, p, 2)), 0);
   // In a corner, touching two walls.
   std::vector<Vec2> corner = {{0.959, -0.959}};
   EXPECT_EQ(count_collisions(c, corner, 0), 2);
+  EXPECT_EQ(count_collisions_by_kind(c, corner, 0).walls, 2);
+  EXPECT_EQ(danger_kinds(count_collisions_by_kind(c, corner, 0)), kDangerWall);
   std::vector<Vec2> near_wall = {{0.95, 0.0}};  // 6 mm gap > 2 mm margin
   EXPECT_EQ(count_collisions(c, near_wall, 0), 0);
 }
