@@ -18,8 +18,7 @@ const std::string& made(const std::string& output_dir) {
 
 TrainingRun::TrainingRun(const std::string& output_dir, int eval_episodes, std::uint64_t seed,
                          int num_arenas, double progress_seconds)
-    : output_dir_(output_dir),
-      curve_(made(output_dir) + "/curve.csv"),
+    : curve_(made(output_dir) + "/curve.csv"),
       start_(Clock::now()),
       eval_seeds_(actor::evaluation_seeds(eval_episodes)),
       seed_(seed),

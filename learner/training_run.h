@@ -50,7 +50,6 @@ class TrainingRun {
 
  private:
   using Clock = std::chrono::steady_clock;
-  std::string output_dir_;
   CurveWriter curve_;
   Clock::time_point start_;
   std::vector<std::uint64_t> eval_seeds_;
