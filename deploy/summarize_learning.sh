@@ -10,7 +10,7 @@ out=${2:-$dir}
 mkdir -p "$out"
 summary="$out/summary.md"
 {
-  echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps | first >= 95% success (env steps / wall s, per seed) |"
+  echo "| agents | algorithm | seeds | final success | final danger rate | final return | best success | wall s | env steps | 95% reached: first of two evaluations in a row >= 95% success (env steps / wall s; seeds 1, 2, ...) |"
   echo "|---|---|---|---|---|---|---|---|---|---|"
 } > "$summary"
 for n in 5 10; do
@@ -20,12 +20,15 @@ for n in 5 10; do
     specs+=("$a=$dir/${n}_${a}_s*/curve.csv")
     # Final row of each seed's curve; mean over seeds.
     awk -F, -v n="$n" -v a="$a" '
-      FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
+      FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; files[++nf] = FILENAME; prev = -1; next }
       { last[FILENAME] = $0; s = $col["success_rate"] + 0; if (s > best[FILENAME]) best[FILENAME] = s
-        if (s >= 0.95 && !(FILENAME in first)) first[FILENAME] = sprintf("%dk / %.0f s", $col["env_steps"] / 1000, $col["wall_seconds"]) }
+        # A single evaluation of 20 episodes can show 100% by luck (even early,
+        # while agents push through each other): require two in a row.
+        if (s >= 0.95 && prev >= 0.95 && !(FILENAME in first)) first[FILENAME] = prev_at
+        prev = s; prev_at = sprintf("%dk / %.0f s", $col["env_steps"] / 1000, $col["wall_seconds"]) }
       END {
         k = 0
-        for (f in last) { split(last[f], v, ","); k++
+        for (i = 1; i <= nf; i++) { f = files[i]; split(last[f], v, ","); k++
           succ += v[col["success_rate"]]; dang += v[col["danger_rate"]]; ret += v[col["eval_return"]]
           wall += v[col["wall_seconds"]]; steps += v[col["env_steps"]]; bs += best[f]
           hits = hits (k > 1 ? ", " : "") (f in first ? first[f] : "never") }
