@@ -1,8 +1,9 @@
 # Experiment (docs/RESULTS.md): train_10.yaml with a tolerance M that binds.
 # With M = 0.1 (the reference) the measured energy (1e-5..1e-3) never comes
-# near M and beta stays at 1; here M = 1e-4 (0.1 / 1000), inside the measured
-# range, and the solver's learning rate times 1000 so that the relative step
-# is the reference's (learning_rate * M = 1e-3).
+# near M and beta stays at 1. M = 1e-4 did not bind either (the 128 x 128
+# energy model measured 1e-5..1e-4 at beta 1; docs/RESULTS.md); here M = 2e-5
+# (0.1 / 5000), below the measured range, and the solver's learning rate
+# times 5000 so that the relative step is the reference's (learning_rate * M = 1e-3).
 algorithm: mact               # sac | mact
 scenario: deploy/configs/scenario_10.yaml
 train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop
@@ -17,7 +18,7 @@ eval_episodes: 20             # fixed evaluation seeds, never used in training
 buffer_capacity: 1000000      # transitions
 discriminator_every: 4        # SAC updates per energy-model step and beta step
 progress_seconds: 10
-output_dir: runs/experiments/train_10_tolerance_1e-4
+output_dir: runs/experiments/train_10_tolerance_2e-5
 sac:
   hidden_sizes: [128, 128]     # measured: 128 trains ~3x faster per update than 256 (docs/BENCHMARKS.md)
   actor_learning_rate: 3.0e-4
@@ -39,5 +40,5 @@ energy_model:
   # the learner's random draws do not depend on the energy model's width.
   hidden_sizes: [128, 128]
 beta_solver:
-  tolerance: 1.0e-4           # EXPERIMENT: M; the reference (default) uses 0.1
-  learning_rate: 10.0         # EXPERIMENT: step on log beta per unit of (E - M); default 0.01
+  tolerance: 2.0e-5           # EXPERIMENT: M; the reference (default) uses 0.1
+  learning_rate: 50.0         # EXPERIMENT: step on log beta per unit of (E - M); default 0.01
