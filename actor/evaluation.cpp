@@ -44,6 +44,10 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
     for (const auto& a : e.agents) {
       s.path_length += a.path_length;
       ++total_agents;
+      if (!a.arrived) {
+        s.not_arrived += 1.0;
+        if (a.final_goal_distance < kNearMissDistance) s.near_misses += 1.0;
+      }
       if (a.arrived) {
         ++arrived_agents;
         s.extra_distance += a.extra_distance;
@@ -58,6 +62,8 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   const double n = static_cast<double>(episodes.size());
   s.success_rate /= n;
   s.danger_rate /= n;
+  s.not_arrived /= n;
+  s.near_misses /= n;
   s.danger_rate_agents /= n;
   s.danger_rate_obstacles /= n;
   s.danger_rate_walls /= n;

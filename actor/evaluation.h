@@ -20,6 +20,10 @@ namespace mact::actor {
 /// seed with common::derive_seed and never take these values in practice.
 inline constexpr std::uint64_t kEvaluationSeedBase = 0xE7A1'0000'0000'0000ULL;
 
+/// An agent that did not arrive but ended closer than this to its goal,
+/// metres, counts as a near miss (EvaluationSummary::near_misses).
+inline constexpr double kNearMissDistance = 0.05;
+
 /// The first `count` evaluation seeds (count >= 0).
 std::vector<std::uint64_t> evaluation_seeds(int count);
 
@@ -38,6 +42,10 @@ struct EvaluationSummary {
   double extra_steps = 0.0;          ///< mean over arrived agents
   double path_length = 0.0;          ///< mean over agents, metres
   double arrived_share = 0.0;        ///< share of agents that arrived
+  /// Agents per episode that did not arrive, and of them those that ended
+  /// within kNearMissDistance of their goal (parked just outside the radius).
+  double not_arrived = 0.0;
+  double near_misses = 0.0;
   double last_arrival_time = 0.0;    ///< mean over successful episodes, seconds
 };
 

@@ -94,6 +94,8 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
       row.danger_rate_agents = all.danger_rate_agents;
       row.danger_rate_obstacles = all.danger_rate_obstacles;
       row.danger_rate_walls = all.danger_rate_walls;
+      row.not_arrived = all.not_arrived;
+      row.near_misses = all.near_misses;
       row.collisions = all.collisions;
       row.common_episodes = static_cast<int>(common.size());
       row.wall_seconds = p.wall_seconds;
@@ -137,8 +139,9 @@ std::string format_markdown(std::span<const ReportRow> rows) {
   std::ostringstream out;
   out << "| scenario | policy | N | episodes | success | danger-state rate | collisions / episode | "
          "common episodes | extra distance (m) | extra steps | path length (m) | time to goal, last "
-         "agent (s) | danger with agents / obstacles / walls |\n";
-  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+         "agent (s) | danger with agents / obstacles / walls | not arrived / episode (within "
+      << fixed(kNearMissDistance * 100.0, 0) << " cm) |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const ReportRow& r : rows) {
     out << "| " << r.scenario << " | " << r.policy << " | " << r.num_agents << " | " << r.episodes
         << " | " << fixed(r.success_rate, 3) << " | " << fixed(r.danger_rate, 4) << " | "
@@ -146,7 +149,8 @@ std::string format_markdown(std::span<const ReportRow> rows) {
         << fixed(r.extra_distance, 3) << " | " << fixed(r.extra_steps, 1) << " | "
         << fixed(r.path_length, 3) << " | " << fixed(r.last_arrival_time, 2) << " | "
         << fixed(r.danger_rate_agents, 4) << " / " << fixed(r.danger_rate_obstacles, 4) << " / "
-        << fixed(r.danger_rate_walls, 4) << " |\n";
+        << fixed(r.danger_rate_walls, 4) << " | " << fixed(r.not_arrived, 2) << " ("
+        << fixed(r.near_misses, 2) << ") |\n";
   }
   out << "\n" << common_note(rows) << "\n";
   return out.str();
@@ -156,7 +160,7 @@ std::string format_csv(std::span<const ReportRow> rows) {
   std::ostringstream out;
   out << "scenario,policy,num_agents,episodes,success_rate,danger_rate,collisions,common_episodes,"
          "extra_distance,extra_steps,path_length,last_arrival_time,wall_seconds,"
-         "danger_rate_agents,danger_rate_obstacles,danger_rate_walls\n";
+         "danger_rate_agents,danger_rate_obstacles,danger_rate_walls,not_arrived,near_misses\n";
   for (const ReportRow& r : rows) {
     out << r.scenario << ',' << r.policy << ',' << r.num_agents << ',' << r.episodes << ','
         << json_number(r.success_rate) << ',' << json_number(r.danger_rate) << ','
@@ -166,7 +170,8 @@ std::string format_csv(std::span<const ReportRow> rows) {
         << (std::isfinite(r.path_length) ? json_number(r.path_length) : "") << ','
         << (std::isfinite(r.last_arrival_time) ? json_number(r.last_arrival_time) : "") << ','
         << json_number(r.wall_seconds) << ',' << json_number(r.danger_rate_agents) << ','
-        << json_number(r.danger_rate_obstacles) << ',' << json_number(r.danger_rate_walls) << '\n';
+        << json_number(r.danger_rate_obstacles) << ',' << json_number(r.danger_rate_walls) << ','
+        << json_number(r.not_arrived) << ',' << json_number(r.near_misses) << '\n';
   }
   return out.str();
 }
@@ -183,6 +188,8 @@ std::string format_json(std::span<const ReportRow> rows) {
         << ", \"danger_rate_agents\": " << json_number(r.danger_rate_agents)
         << ", \"danger_rate_obstacles\": " << json_number(r.danger_rate_obstacles)
         << ", \"danger_rate_walls\": " << json_number(r.danger_rate_walls)
+        << ", \"not_arrived\": " << json_number(r.not_arrived)
+        << ", \"near_misses\": " << json_number(r.near_misses)
         << ", \"collisions\": " << json_number(r.collisions)
         << ", \"common_episodes\": " << r.common_episodes
         << ", \"extra_distance\": " << json_number(r.extra_distance)
@@ -196,11 +203,22 @@ std::string format_json(std::span<const ReportRow> rows) {
   return out.str();
 }
 
+namespace {
+// Agents of one episode that did not arrive and ended within kNearMissDistance.
+int near_misses(const common::EpisodeMetrics& m) {
+  int count = 0;
+  for (const common::AgentMetrics& a : m.agents) {
+    if (!a.arrived && a.final_goal_distance < kNearMissDistance) ++count;
+  }
+  return count;
+}
+}  // namespace
+
 std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations) {
   std::ostringstream out;
   out << "scenario,policy,seed,success,steps,arrived,collisions,danger_rate,mean_path_length,"
          "mean_extra_distance,mean_extra_steps,mean_return,last_arrival_time,danger_rate_agents,"
-         "danger_rate_obstacles,danger_rate_walls\n";
+         "danger_rate_obstacles,danger_rate_walls,near_misses\n";
   for (const ScenarioEvaluation& s : evaluations) {
     for (const PolicyEvaluation& p : s.policies) {
       for (std::size_t e = 0; e < p.result.episodes.size(); ++e) {
@@ -211,7 +229,7 @@ std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations)
             << json_number(m.mean_extra_distance) << ',' << json_number(m.mean_extra_steps) << ','
             << json_number(m.mean_return) << ',' << json_number(m.last_arrival_time) << ','
             << json_number(m.danger_rate_agents) << ',' << json_number(m.danger_rate_obstacles) << ','
-            << json_number(m.danger_rate_walls) << '\n';
+            << json_number(m.danger_rate_walls) << ',' << near_misses(m) << '\n';
       }
     }
   }

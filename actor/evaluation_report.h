@@ -45,6 +45,10 @@ struct ReportRow {
   double danger_rate_obstacles = 0.0;
   double danger_rate_walls = 0.0;
   double collisions = 0.0;  ///< entries into a danger state per episode
+  /// Agents per episode that did not arrive; of them, ended within
+  /// kNearMissDistance of the goal.
+  double not_arrived = 0.0;
+  double near_misses = 0.0;
   /// Episodes of this scenario that every compared policy solved; the four
   /// fields below are means over them (NaN when there is none).
   int common_episodes = 0;

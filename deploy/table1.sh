@@ -19,8 +19,8 @@ BUILD_DIR=${MACT_BUILD_DIR:-build}
 mkdir -p "$out"
 table="$out/table1.md"
 {
-  echo "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | collisions / episode | extra distance (m) | extra steps | common episodes |"
-  echo "|---|---|---|---|---|---|---|---|---|---|"
+  echo "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | collisions / episode | not arrived / episode (within 5 cm) | extra distance (m) | extra steps | common episodes |"
+  echo "|---|---|---|---|---|---|---|---|---|---|---|"
 } > "$table"
 for n in 5 10; do
   policies=(--policy apf --policy orca)
@@ -39,8 +39,8 @@ for n in 5 10; do
     { m = $col["policy"]; sub(/_s[0-9]+$/, "", m)
       if (!(m in k)) order[++nm] = m
       k[m]++; common[m] = $col["common_episodes"]
-      for (f = 1; f <= 6; f++) {
-        name = (f == 1 ? "success_rate" : f == 2 ? "danger_rate" : f == 3 ? "collisions" : f == 4 ? "extra_distance" : f == 5 ? "danger_rate_agents" : "danger_rate_obstacles")
+      for (f = 1; f <= 8; f++) {
+        name = (f == 1 ? "success_rate" : f == 2 ? "danger_rate" : f == 3 ? "collisions" : f == 4 ? "extra_distance" : f == 5 ? "danger_rate_agents" : f == 6 ? "danger_rate_obstacles" : f == 7 ? "not_arrived" : "near_misses")
         v = $col[name] + 0; sum[m, f] += v
         if (k[m] == 1 || v < lo[m, f]) lo[m, f] = v; if (k[m] == 1 || v > hi[m, f]) hi[m, f] = v }
       es[m] += $col["extra_steps"] }
@@ -53,8 +53,9 @@ for n in 5 10; do
       xd = common[m] > 0 ? cell(m, 4, 1, "%.3f") : "n/a"
       xs = common[m] > 0 ? sprintf("%.1f", es[m] / k[m]) : "n/a"
       split_cell = sprintf("%.2f%% / %.2f%%", 100 * sum[m, 5] / k[m], 100 * sum[m, 6] / k[m])
-      printf "| %d | %s | %d | %s | %s | %s | %s | %s | %s | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
-        cell(m, 2, 100, "%.2f%%"), split_cell, cell(m, 3, 1, "%.1f"), xd, xs, common[m] } }
+      miss_cell = sprintf("%.2f (%.2f)", sum[m, 7] / k[m], sum[m, 8] / k[m])
+      printf "| %d | %s | %d | %s | %s | %s | %s | %s | %s | %s | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
+        cell(m, 2, 100, "%.2f%%"), split_cell, cell(m, 3, 1, "%.1f"), miss_cell, xd, xs, common[m] } }
   ' "$out/scenario_${n}/results.csv" >> "$table"
 done
 {

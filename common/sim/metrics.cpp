@@ -22,6 +22,7 @@ void EpisodeRecorder::begin(std::span<const Vec2> starts, std::span<const Vec2> 
   state_.assign(n, AgentState{});
   for (std::size_t i = 0; i < n; ++i) {
     agents_[i].straight_distance = std::hypot(goals[i].x - starts[i].x, goals[i].y - starts[i].y);
+    agents_[i].final_goal_distance = agents_[i].straight_distance;
     state_[i].last_position = starts[i];
   }
 }
@@ -40,6 +41,7 @@ void EpisodeRecorder::record_step(std::span<const Vec2> positions,
     AgentMetrics& m = agents_[i];
     AgentState& s = state_[i];
     if (acted[i]) m.episode_return += rewards[i];
+    m.final_goal_distance = std::hypot(goals_[i].x - positions[i].x, goals_[i].y - positions[i].y);
     if (m.arrived) continue;  // Path, danger and collisions count up to the first arrival.
     m.path_length +=
         std::hypot(positions[i].x - s.last_position.x, positions[i].y - s.last_position.y);

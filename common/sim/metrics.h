@@ -39,6 +39,9 @@ struct AgentMetrics {
   int collisions = 0;
   /// Sum of the agent's rewards over the steps it acted in.
   double episode_return = 0.0;
+  /// Distance to the goal after the last recorded step, metres (where an agent
+  /// that never arrived ended: a few mm outside the radius is a parked agent).
+  double final_goal_distance = 0.0;
 };
 
 struct EpisodeMetrics {

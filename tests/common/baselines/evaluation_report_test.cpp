@@ -92,6 +92,28 @@ TEST(EvaluationReportTest, NoCommonEpisodeGivesEmptyCells) {
   EXPECT_NE(format_csv(rows).find("toy,a,0,2,0.5,0,0,0,,,,,"), std::string::npos) << format_csv(rows);
 }
 
+TEST(EvaluationReportTest, NearMissesCountAgentsParkedNextToTheirGoal) {
+  common::EpisodeMetrics parked = episode(false, 1, 0.1, 1, 10);
+  parked.agents[0].final_goal_distance = 0.035;  // 5 mm outside the 0.03 m radius
+  common::EpisodeMetrics lost = episode(false, 1, 0.1, 1, 10);
+  lost.agents[0].final_goal_distance = 0.2;
+  common::EpisodeMetrics solved = episode(true, 1, 0.1, 1, 10);
+  solved.agents[0].final_goal_distance = 0.01;
+  ScenarioEvaluation s;
+  s.scenario = "toy";
+  s.num_agents = 1;
+  s.policies.push_back({"p", result({parked, lost, solved}), 0.0});
+  const std::vector<ScenarioEvaluation> all = {s};
+  const std::vector<ReportRow> rows = build_report(all);
+  EXPECT_DOUBLE_EQ(rows[0].not_arrived, 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(rows[0].near_misses, 1.0 / 3.0);
+  EXPECT_NE(format_markdown(rows).find("| 0.67 (0.33) |"), std::string::npos) << format_markdown(rows);
+  // episodes.csv: the last column counts the near misses of each episode.
+  const std::string episodes = format_episodes_csv(all);
+  EXPECT_NE(episodes.find(",near_misses\n"), std::string::npos);
+  EXPECT_NE(episodes.find(",0,0,0,1\n"), std::string::npos) << episodes;
+}
+
 TEST(BaselinesConfigTest, TheShippedFileLoadsAndUnknownKeysAreRefused) {
   const common::BaselinesConfig config = common::load_baselines_config("deploy/configs/baselines.yaml");
   EXPECT_DOUBLE_EQ(config.orca.time_horizon, 2.0);

@@ -64,6 +64,8 @@ TEST(EpisodeRecorderTest, HandBuiltTrajectory) {
   EXPECT_EQ(m0.danger_steps_agents, 3);  // d0 = 1: danger with an agent
   EXPECT_EQ(m0.danger_steps_obstacles, 0);
   EXPECT_NEAR(m1.episode_return, -3.5, 1e-9);
+  EXPECT_NEAR(m1.final_goal_distance, 0.1, 1e-12);  // ends at (1, 0.3), goal (1, 0.4)
+  EXPECT_NEAR(m0.final_goal_distance, 0.0, 1e-12);
 
   EXPECT_FALSE(m.success);
   EXPECT_EQ(m.steps, 7);
