@@ -26,6 +26,14 @@ std::vector<std::uint64_t> evaluation_seeds(int count) {
   return seeds;
 }
 
+int near_misses(const common::EpisodeMetrics& episode) {
+  int count = 0;
+  for (const common::AgentMetrics& a : episode.agents) {
+    if (!a.arrived && a.final_goal_distance < kNearMissDistance) ++count;
+  }
+  return count;
+}
+
 EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   EvaluationSummary s;
   s.episodes = static_cast<int>(episodes.size());
@@ -36,6 +44,7 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   for (const auto& e : episodes) {
     s.success_rate += e.success ? 1.0 : 0.0;
     s.danger_rate += e.danger_rate;
+    s.near_misses += near_misses(e);
     s.danger_rate_agents += e.danger_rate_agents;
     s.danger_rate_obstacles += e.danger_rate_obstacles;
     s.danger_rate_walls += e.danger_rate_walls;
@@ -44,10 +53,7 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
     for (const auto& a : e.agents) {
       s.path_length += a.path_length;
       ++total_agents;
-      if (!a.arrived) {
-        s.not_arrived += 1.0;
-        if (a.final_goal_distance < kNearMissDistance) s.near_misses += 1.0;
-      }
+      if (!a.arrived) s.not_arrived += 1.0;
       if (a.arrived) {
         ++arrived_agents;
         s.extra_distance += a.extra_distance;

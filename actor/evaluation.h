@@ -24,6 +24,9 @@ inline constexpr std::uint64_t kEvaluationSeedBase = 0xE7A1'0000'0000'0000ULL;
 /// metres, counts as a near miss (EvaluationSummary::near_misses).
 inline constexpr double kNearMissDistance = 0.05;
 
+/// Agents of one episode that did not arrive and ended within kNearMissDistance.
+int near_misses(const common::EpisodeMetrics& episode);
+
 /// The first `count` evaluation seeds (count >= 0).
 std::vector<std::uint64_t> evaluation_seeds(int count);
 

@@ -203,17 +203,6 @@ std::string format_json(std::span<const ReportRow> rows) {
   return out.str();
 }
 
-namespace {
-// Agents of one episode that did not arrive and ended within kNearMissDistance.
-int near_misses(const common::EpisodeMetrics& m) {
-  int count = 0;
-  for (const common::AgentMetrics& a : m.agents) {
-    if (!a.arrived && a.final_goal_distance < kNearMissDistance) ++count;
-  }
-  return count;
-}
-}  // namespace
-
 std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations) {
   std::ostringstream out;
   out << "scenario,policy,seed,success,steps,arrived,collisions,danger_rate,mean_path_length,"

@@ -35,13 +35,13 @@ for n in 5 10; do
     --episodes "$episodes" --trajectory 0 --out "$out/scenario_${n}"
   # Group rows by method (policy name without _s<seed>): mean, min..max over seeds.
   awk -F, -v n="$n" '
+    BEGIN { nf = split("success_rate danger_rate collisions extra_distance danger_rate_agents danger_rate_obstacles not_arrived near_misses", name, " ") }
     NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
     { m = $col["policy"]; sub(/_s[0-9]+$/, "", m)
       if (!(m in k)) order[++nm] = m
       k[m]++; common[m] = $col["common_episodes"]
-      for (f = 1; f <= 8; f++) {
-        name = (f == 1 ? "success_rate" : f == 2 ? "danger_rate" : f == 3 ? "collisions" : f == 4 ? "extra_distance" : f == 5 ? "danger_rate_agents" : f == 6 ? "danger_rate_obstacles" : f == 7 ? "not_arrived" : "near_misses")
-        v = $col[name] + 0; sum[m, f] += v
+      for (f = 1; f <= nf; f++) {
+        v = $col[name[f]] + 0; sum[m, f] += v
         if (k[m] == 1 || v < lo[m, f]) lo[m, f] = v; if (k[m] == 1 || v > hi[m, f]) hi[m, f] = v }
       es[m] += $col["extra_steps"] }
     function cell(m, f, scale, fmt) {

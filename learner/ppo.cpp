@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -44,7 +43,6 @@ void validate_widths(const std::string& context, const std::string& field,
     common::require_in_range(context, field + "[" + std::to_string(i) + "]", sizes[i], 1, 4096);
   }
 }
-
 
 void write_sizes(common::BinaryWriter& writer, const std::vector<int>& sizes) {
   writer.u32(static_cast<std::uint32_t>(sizes.size()));

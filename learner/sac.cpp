@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -47,7 +46,6 @@ double forward_macs(const std::vector<int>& sizes) {
   for (std::size_t l = 0; l + 1 < sizes.size(); ++l) macs += double(sizes[l]) * sizes[l + 1];
   return macs;
 }
-
 
 }  // namespace
 

@@ -22,8 +22,8 @@ void EpisodeRecorder::begin(std::span<const Vec2> starts, std::span<const Vec2> 
   state_.assign(n, AgentState{});
   for (std::size_t i = 0; i < n; ++i) {
     agents_[i].straight_distance = std::hypot(goals[i].x - starts[i].x, goals[i].y - starts[i].y);
-    agents_[i].final_goal_distance = agents_[i].straight_distance;
     state_[i].last_position = starts[i];
+    state_[i].final_position = starts[i];
   }
 }
 
@@ -41,7 +41,7 @@ void EpisodeRecorder::record_step(std::span<const Vec2> positions,
     AgentMetrics& m = agents_[i];
     AgentState& s = state_[i];
     if (acted[i]) m.episode_return += rewards[i];
-    m.final_goal_distance = std::hypot(goals_[i].x - positions[i].x, goals_[i].y - positions[i].y);
+    s.final_position = positions[i];
     if (m.arrived) continue;  // Path, danger and collisions count up to the first arrival.
     m.path_length +=
         std::hypot(positions[i].x - s.last_position.x, positions[i].y - s.last_position.y);
@@ -75,7 +75,10 @@ EpisodeMetrics EpisodeRecorder::metrics() const {
   double sum_extra_steps = 0.0;
   double sum_return = 0.0;
   int last_arrival = 0;
-  for (AgentMetrics& m : e.agents) {
+  for (std::size_t i = 0; i < e.agents.size(); ++i) {
+    AgentMetrics& m = e.agents[i];
+    const Vec2 end = state_[i].final_position;
+    m.final_goal_distance = std::hypot(goals_[i].x - end.x, goals_[i].y - end.y);
     m.extra_distance = m.path_length - m.straight_distance;
     if (m.arrived) {
       const int min_steps = static_cast<int>(std::ceil(m.straight_distance / (v_max_ * dt_)));

@@ -95,7 +95,8 @@ class EpisodeRecorder {
 
  private:
   struct AgentState {
-    Vec2 last_position;
+    Vec2 last_position;   ///< up to the first arrival (path length)
+    Vec2 final_position;  ///< after the last recorded step
     bool was_in_danger = false;
   };
   double v_max_ = 1.0;
