@@ -3,6 +3,7 @@
 # controller, then train MACT on the 10-agent scenario in one process and
 # evaluate it beside APF and ORCA (curve, policy and tables in runs/quickstart/).
 # Extra arguments go to mact_train (e.g. --env-steps 50000 --seed 2).
+case "${1:-}" in -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/setup.sh

@@ -2,6 +2,7 @@
 # Installs every build and run dependency of MACT from Debian 12's packages.
 # Idempotent; works as root or as a user with sudo. Nothing is downloaded from
 # anywhere but the Debian package registry.
+case "${1:-}" in -h|--help) sed -n '2,4p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 set -euo pipefail
 
 PACKAGES=(

@@ -4,6 +4,7 @@
 #   deploy/summarize_learning.sh RUN_DIR [OUT=RUN_DIR]
 # Writes OUT/curves_<agents>_<metric>.png and OUT/summary.md.
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 dir=${1:?usage: summarize_learning.sh RUN_DIR [OUT]}
 out=${2:-$dir}

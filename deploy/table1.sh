@@ -4,16 +4,21 @@
 # as deploy/run_learning.sh and mact_train -a ppo write them), on the 5- and
 # 10-agent scenarios, 50 evaluation episodes each.
 #
-#   deploy/table1.sh [RUN_DIR=runs/learning] [OUT=runs/table1] [EPISODES=50]
+#   deploy/table1.sh [RUN_DIR=runs/learning] [OUT=runs/table1] [EPISODES=50] [TRAINED_ON]
 #
+# TRAINED_ON (e.g. 10): evaluate the policies trained on that many agents
+# (RUN_DIR/<TRAINED_ON>_<algorithm>_s<seed>) on both scenarios; the table says so.
 # Writes OUT/scenario_<n>/results.{csv,md,json} (one row per policy and seed),
 # OUT/table1.md (methods: mean over seeds, min..max spread, seed count), a
 # trajectory figure per scenario (evaluation seed index 0; the paper's Fig. 4)
 # and, from the runs' curve.csv files, the learning curves (Fig. 3) and their
 # summary (deploy/summarize_learning.sh RUN_DIR OUT).
 set -euo pipefail
+case "${1:-}" in -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 cd "$(dirname "$0")/.."
-run_dir=${1:-runs/learning}; out=${2:-runs/table1}; episodes=${3:-50}
+run_dir=${1:-runs/learning}; out=${2:-runs/table1}; episodes=${3:-50}; trained_on=${4:-}
+case "$trained_on" in ""|[1-9]|[1-9][0-9]) ;; *) echo "table1: TRAINED_ON must be an agent count, got '$trained_on'" >&2; exit 2 ;; esac
+[ -d "$run_dir" ] || { echo "table1: no run folder $run_dir" >&2; exit 2; }
 BUILD_DIR=${MACT_BUILD_DIR:-build}
 [ -x "$BUILD_DIR/actor/mact_evaluate" ] || bash deploy/build.sh
 mkdir -p "$out"
@@ -25,7 +30,7 @@ table="$out/table1.md"
 for n in 5 10; do
   policies=(--policy apf --policy orca)
   for algo in ppo sac mact; do
-    for f in "$run_dir/${n}_${algo}_s"*/policy.bin; do
+    for f in "$run_dir/${trained_on:-$n}_${algo}_s"*/policy.bin; do
       [ -e "$f" ] || continue
       seed=$(basename "$(dirname "$f")" | sed 's/.*_s//')
       policies+=(--policy "${algo}_s${seed}=$f")
@@ -63,6 +68,7 @@ done
   echo "Success, danger-state rate and collisions are over all $episodes evaluation episodes of each policy;"
   echo "extra distance and extra steps only over the episodes that every listed policy (every seed) solved"
   echo "on that scenario (column 'common episodes'). Learned methods: mean over training seeds, (min..max)."
+  [ -z "$trained_on" ] || echo "Learned policies: those trained on $trained_on agents ($run_dir/${trained_on}_*), on both scenarios."
 } >> "$table"
 if ls "$run_dir"/*_s*/curve.csv > /dev/null 2>&1; then
   bash deploy/summarize_learning.sh "$run_dir" "$out" > /dev/null

@@ -74,6 +74,7 @@ TrainerConfig load_trainer_config(const std::string& path) {
   reader.read("discriminator_every", config.discriminator_every);
   reader.read("progress_seconds", config.progress_seconds);
   reader.read("output_dir", config.output_dir);
+  reader.read("init_checkpoint", config.init_checkpoint);
 
   common::FieldReader sac = reader.child("sac");
   sac.read("hidden_sizes", config.sac.hidden_sizes);
@@ -129,6 +130,11 @@ struct LocalTrainer::Impl {
         beta_solver(solver_config(c)),
         rng(common::derive_seed(c.seed, 4)) {
     beta = c.algorithm == Algorithm::kMact ? c.mixup.mix_beta(c.mixup.initial_beta) : 0.0f;
+    if (!c.init_checkpoint.empty()) {
+      sac.load_checkpoint(c.init_checkpoint);
+      spdlog::info("starting from {}: {} earlier updates, alpha {:.4f}", c.init_checkpoint,
+                   sac.update_count(), sac.alpha());
+    }
   }
 
   // mixup.initial_beta is the one source of the starting beta.

@@ -61,8 +61,16 @@ struct TrainerConfig {
   int discriminator_every = 4;
   /// Print a progress line every this many seconds, > 0.
   double progress_seconds = 10.0;
-  /// Output folder: curve.csv, policy.bin, checkpoint.bin, config.yaml.
+  /// Output folder: curve.csv, policy.bin, checkpoint.bin.
   std::string output_dir = "runs/latest";
+  /// Empty (default): start from freshly initialised networks. Otherwise the
+  /// checkpoint.bin of an earlier run with the same network sizes and
+  /// observation spec: actor, critics, targets, Adam states, alpha and update
+  /// count continue from it (a second training stage, e.g. a stronger
+  /// collision penalty). The buffer, the energy model and beta start afresh;
+  /// env steps and the curve count from 0 again. Set warmup_env_steps to 0 to
+  /// refill the buffer with the loaded policy instead of random actions.
+  std::string init_checkpoint;
 
   SacConfig sac;
   MixupConfig mixup;

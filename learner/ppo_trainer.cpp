@@ -54,6 +54,7 @@ PpoTrainerConfig load_ppo_trainer_config(const std::string& path) {
   reader.read("eval_episodes", config.eval_episodes);
   reader.read("progress_seconds", config.progress_seconds);
   reader.read("output_dir", config.output_dir);
+  reader.read("init_checkpoint", config.init_checkpoint);
 
   common::FieldReader ppo = reader.child("ppo");
   ppo.read("hidden_sizes", config.ppo.hidden_sizes);
@@ -98,7 +99,12 @@ struct PpoTrainer::Impl {
         rollout(c.n_steps, total, obs_dim, common::Arena::kActionDim),
         pre_tanh(total, common::Arena::kActionDim),
         actions(total, common::Arena::kActionDim),
-        next_value(total) {}
+        next_value(total) {
+    if (!c.init_checkpoint.empty()) {
+      ppo.load_checkpoint(c.init_checkpoint);
+      spdlog::info("starting from {}: {} earlier gradient steps", c.init_checkpoint, ppo.gradient_steps());
+    }
+  }
 
   static common::ScenarioConfig training_scenario(const PpoTrainerConfig& c) {
     common::ScenarioConfig scenario = c.scenario;

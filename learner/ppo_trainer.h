@@ -50,6 +50,11 @@ struct PpoTrainerConfig {
   double progress_seconds = 10.0;
   /// Output folder: curve.csv, policy.bin, checkpoint.bin.
   std::string output_dir = "runs/ppo_latest";
+  /// Empty (default): fresh networks. Otherwise the checkpoint.bin of an
+  /// earlier PPO run with the same sizes and observation spec: policy, value
+  /// network and Adam states continue from it (a second training stage, as
+  /// TrainerConfig::init_checkpoint). Env steps and the curve count from 0.
+  std::string init_checkpoint;
 
   PpoConfig ppo;
 

@@ -21,7 +21,7 @@ void on_signal(int) {
 }
 
 struct Overrides {
-  std::string scenario, output_dir;
+  std::string scenario, output_dir, init_checkpoint;
   std::int64_t seed = -1, env_steps = -1, eval_every = -1;
 };
 
@@ -36,6 +36,7 @@ void apply_overrides(const Overrides& o, Config& config) {
   if (o.env_steps >= 0) config.env_steps = o.env_steps;
   if (o.eval_every >= 0) config.eval_every = o.eval_every;
   if (!o.output_dir.empty()) config.output_dir = o.output_dir;
+  if (!o.init_checkpoint.empty()) config.init_checkpoint = o.init_checkpoint;
   config.validate();
 }
 
@@ -64,6 +65,8 @@ int main(int argc, char** argv) {
   app.add_option("-n,--env-steps", o.env_steps, "override: env-step budget");
   app.add_option("--eval-every", o.eval_every, "override: env steps between evaluations");
   app.add_option("-o,--out", o.output_dir, "override: output folder");
+  app.add_option("--init-checkpoint", o.init_checkpoint,
+                 "override: start from this checkpoint.bin of an earlier run of the same algorithm");
   CLI11_PARSE(app, argc, argv);
 
   try {

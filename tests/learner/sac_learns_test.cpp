@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "actor/evaluation.h"
+#include "common/util/config_error.h"
 #include "common/policy/learned_policy.h"
 #include "learner/local_trainer.h"
 
@@ -44,6 +45,33 @@ TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
   EXPECT_GE(eval.summary.success_rate, 0.9) << "arrived share " << eval.summary.arrived_share
                                             << ", danger rate " << eval.summary.danger_rate;
   EXPECT_LT(eval.summary.danger_rate, 0.05);
+
+  // A second stage (init_checkpoint) starts from exactly this learner: same
+  // actor and target critics, the update count carried on, and the same
+  // evaluation at its env step 0.
+  TrainerConfig stage2 = config;
+  stage2.init_checkpoint = config.output_dir + "/checkpoint.bin";
+  stage2.output_dir = config.output_dir + "_stage2";
+  stage2.env_steps = 1;
+  stage2.warmup_env_steps = 0;
+  LocalTrainer second(stage2);
+  EXPECT_EQ(second.sac().update_count(), trainer.sac().update_count());
+  EXPECT_EQ(second.sac().policy().network().parameters(), trainer.sac().policy().network().parameters());
+  EXPECT_EQ(second.sac().target_critic(0).parameters(), trainer.sac().target_critic(0).parameters());
+  CurvePoint first;
+  second.run([&](const CurvePoint& p) {
+    if (p.env_steps == 0) first = p;
+  });
+  EXPECT_EQ(first.success_rate, last.success_rate);
+  EXPECT_EQ(first.eval_return, last.eval_return);
+
+  // A missing checkpoint or one of another architecture is refused.
+  TrainerConfig missing = stage2;
+  missing.init_checkpoint = config.output_dir + "/no_such_checkpoint.bin";
+  EXPECT_THROW(LocalTrainer{missing}, common::ConfigError);
+  TrainerConfig wider = stage2;
+  wider.sac.hidden_sizes = {64, 64};
+  EXPECT_THROW(LocalTrainer{wider}, common::ConfigError);
 }
 
 }  // namespace
