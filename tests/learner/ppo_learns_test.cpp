@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "actor/evaluation.h"
+#include "common/util/config_error.h"
 #include "common/nn/gaussian_policy.h"
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena.h"
@@ -49,6 +50,17 @@ TEST(PpoLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
   EXPECT_GE(eval.summary.success_rate, 0.9) << "arrived share " << eval.summary.arrived_share
                                             << ", danger rate " << eval.summary.danger_rate;
   EXPECT_LT(eval.summary.danger_rate, 0.03);
+
+  // A second stage (init_checkpoint) starts from exactly this learner.
+  PpoTrainerConfig stage2 = config;
+  stage2.init_checkpoint = config.output_dir + "/checkpoint.bin";
+  stage2.output_dir = config.output_dir + "_stage2";
+  PpoTrainer second(stage2);
+  EXPECT_EQ(second.ppo().gradient_steps(), trainer.ppo().gradient_steps());
+  EXPECT_EQ(second.ppo().policy().network().parameters(), trainer.ppo().policy().network().parameters());
+  PpoTrainerConfig missing = stage2;
+  missing.init_checkpoint = config.output_dir + "/no_such_checkpoint.bin";
+  EXPECT_THROW(PpoTrainer{missing}, common::ConfigError);
 }
 
 }  // namespace
