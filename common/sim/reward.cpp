@@ -1,5 +1,6 @@
 #include "common/sim/reward.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mact::common {
@@ -8,6 +9,7 @@ double compute_reward(const RewardConfig& reward, double arrival_radius, const R
   double r = reward.w_goal * (step.previous_goal_distance - step.goal_distance);
   if (step.goal_distance < arrival_radius) r += reward.r_arrival;
   r += reward.c_collision * step.collisions;
+  r += reward.c_proximity * step.proximity;
   return r;
 }
 
@@ -49,6 +51,27 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
   if (h - position.y <= touch) ++collisions.walls;
   if (h + position.y <= touch) ++collisions.walls;
   return collisions;
+}
+
+double proximity_load(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
+                      int self_index) {
+  const double margin = config.reward.proximity_margin;
+  if (margin <= 0.0) return 0.0;
+  const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
+  auto band = [margin](double dx, double dy, double danger) {
+    const double d = std::hypot(dx, dy);
+    return std::clamp((danger + margin - d) / margin, 0.0, 1.0);
+  };
+  double load = 0.0;
+  for (std::size_t j = 0; j < agent_positions.size(); ++j) {
+    if (static_cast<int>(j) == self_index) continue;
+    load += band(agent_positions[j].x - position.x, agent_positions[j].y - position.y,
+                 config.danger.agent_distance);
+  }
+  for (const Obstacle& o : config.arena.obstacles) {
+    load += band(o.x - position.x, o.y - position.y, config.danger.obstacle_distance);
+  }
+  return load;
 }
 
 }  // namespace mact::common

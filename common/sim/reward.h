@@ -18,9 +18,12 @@ struct RewardInput {
   /// Collisions after the step: each other agent within danger.agent_distance,
   /// each obstacle within danger.obstacle_distance, each wall touched counts 1.
   int collisions = 0;
+  /// proximity_load() after the step (0 unless reward.c_proximity is set).
+  double proximity = 0.0;
 };
 
-/// r = w_goal*(d_{t-1} - d_t) + (d_t < arrival_radius ? r_arrival : 0) + c_collision*collisions.
+/// r = w_goal*(d_{t-1} - d_t) + (d_t < arrival_radius ? r_arrival : 0) + c_collision*collisions
+///     + c_proximity*proximity (the last term is not in the paper; 0 by default).
 /// The arrival term is paid on every step that ends inside the radius; in stop
 /// mode an agent has no step after its arrival step, so it is paid once.
 double compute_reward(const RewardConfig& reward, double arrival_radius, const RewardInput& step);
@@ -43,6 +46,12 @@ std::uint8_t danger_kinds(const CollisionCounts& counts);
 /// by kind; total() is RewardInput::collisions.
 CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
                                          std::span<const Vec2> agent_positions, int self_index);
+
+/// The shaping load of RewardConfig::c_proximity for agent `self_index`: the
+/// sum over other agents and obstacles of clamp((danger distance + margin - d)
+/// / margin, 0, 1), d the centre distance; 0 when proximity_margin is 0.
+double proximity_load(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
+                      int self_index);
 
 /// count_collisions_by_kind(...).total().
 int count_collisions(const ScenarioConfig& config, std::span<const Vec2> agent_positions,

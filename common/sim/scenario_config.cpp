@@ -74,6 +74,10 @@ void ScenarioConfig::validate() const {
   require_in_range("reward", "w_goal", reward.w_goal, 0.0, 1e6);
   require_in_range("reward", "r_arrival", reward.r_arrival, -1e6, 1e6);
   require_in_range("reward", "c_collision", reward.c_collision, -1e6, 0.0);
+  require_in_range("reward", "c_proximity", reward.c_proximity, -1e6, 0.0);
+  require_in_range("reward", "proximity_margin", reward.proximity_margin, 0.0, 10.0);
+  require(reward.c_proximity == 0.0 || reward.proximity_margin > 0.0, "reward", "proximity_margin",
+          reward.proximity_margin, "> 0 when reward.c_proximity is not 0");
   // Observation.
   require_positive("observation", "perception_range", observation.perception_range);
   require_int_in_range("observation", "max_neighbours", observation.max_neighbours, 0, 32);
@@ -203,6 +207,8 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   reward.read("w_goal", config.reward.w_goal);
   reward.read("r_arrival", config.reward.r_arrival);
   reward.read("c_collision", config.reward.c_collision);
+  reward.read("c_proximity", config.reward.c_proximity);
+  reward.read("proximity_margin", config.reward.proximity_margin);
   reward.finish();
 
   FieldReader observation = root.child("observation");

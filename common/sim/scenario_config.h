@@ -98,6 +98,14 @@ struct RewardConfig {
   double r_arrival = 0.05;
   /// Added per collision (agent, obstacle or wall in danger range) on a step; <= 0.
   double c_collision = -0.35;
+  /// Not in the paper (0 = off, the default): a shaping cost before contact,
+  /// c_proximity * sum of clamp((danger distance + proximity_margin - d) /
+  /// proximity_margin, 0, 1) over the other agents (danger.agent_distance) and
+  /// the obstacles (danger.obstacle_distance) at centre distance d; <= 0.
+  double c_proximity = 0.0;
+  /// Width of the shaping band outside the danger distances, metres, >= 0;
+  /// must be > 0 when c_proximity != 0.
+  double proximity_margin = 0.0;
 };
 
 struct ObservationConfig {

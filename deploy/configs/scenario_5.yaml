@@ -42,6 +42,9 @@ reward:                     # r = w_goal*(d_prev - d) + r_arrival + c_collision 
   w_goal: 100.0             # per m of progress
   r_arrival: 0.05           # on a step ending within arrival_radius
   c_collision: -0.35        # per collision (agent, obstacle or wall) on a step
+  c_proximity: 0.0          # not in the paper (0 = off): shaping cost before contact, <= 0, times
+                            # the sum over agents/obstacles of clamp((danger distance + margin - d) / margin, 0, 1)
+  proximity_margin: 0.0     # m; width of that band outside the danger distances (> 0 when c_proximity is set)
 
 observation:                # hashed into the observation spec
   perception_range: 0.4     # m; farther neighbours/obstacles are not observed

@@ -51,5 +51,25 @@ TEST(RewardTest, CollisionCountCoversAgentsObstaclesAndWalls) {
   EXPECT_EQ(count_collisions(c, near_wall, 0), 0);
 }
 
+TEST(RewardTest, ProximityCostRampsOverTheBandOutsideTheDangerDistances) {
+  ScenarioConfig c;
+  c.arena.obstacles = {{0.0, 0.0, 0.1}};
+  // Off by default: no load, the paper's reward.
+  std::vector<Vec2> p = {{0.17, 0.0}, {0.27, 0.0}, {0.17, 0.5}};
+  EXPECT_EQ(proximity_load(c, p, 0), 0.0);
+  c.reward.c_proximity = -0.2;
+  c.reward.proximity_margin = 0.04;
+  // Agent 0: obstacle centre at 0.17, band 0.19 -> 0.15: (0.19 - 0.17) / 0.04 = 0.5;
+  // agent 1 at 0.10, band 0.12 -> 0.08: (0.12 - 0.10) / 0.04 = 0.5; agent 2 at 0.5: 0.
+  EXPECT_NEAR(proximity_load(c, p, 0), 1.0, 1e-12);
+  // Agent 2 is far from everything.
+  EXPECT_EQ(proximity_load(c, p, 2), 0.0);
+  // Inside the danger distance the load saturates at 1 (the collision term takes over).
+  std::vector<Vec2> touching = {{0.5, 0.5}, {0.56, 0.5}};
+  EXPECT_NEAR(proximity_load(c, touching, 0), 1.0, 1e-12);
+  EXPECT_NEAR(compute_reward(c.reward, 0.03, {0.5, 0.5, 1, 1.0}), -0.35 - 0.2, 1e-9);
+  EXPECT_NEAR(compute_reward(c.reward, 0.03, {0.5, 0.5, 0, 0.5}), -0.1, 1e-9);
+}
+
 }  // namespace
 }  // namespace mact::common

@@ -111,6 +111,13 @@ TEST(ScenarioConfigTest, OtherFieldsAreChecked) {
   c.reward.c_collision = 0.35;
   EXPECT_NE(error_of(c).find("reward.c_collision = 0.35"), std::string::npos);
   c = ScenarioConfig{};
+  c.reward.c_proximity = -0.2;  // without a band
+  EXPECT_NE(error_of(c).find("reward.proximity_margin"), std::string::npos);
+  c.reward.proximity_margin = 0.04;
+  EXPECT_NO_THROW(c.validate());
+  c.reward.c_proximity = 0.2;
+  EXPECT_NE(error_of(c).find("reward.c_proximity = 0.2"), std::string::npos);
+  c = ScenarioConfig{};
   c.observation.max_neighbours = 33;
   EXPECT_NE(error_of(c).find("observation.max_neighbours = 33"), std::string::npos);
   c = ScenarioConfig{};
