@@ -1,13 +1,10 @@
-# Experiment (docs/RESULTS.md section 7), 5 agents: the second stage on the
-# 5-agent scenario, from the same 10-agent first-stage checkpoints. Otherwise: the second training stage. Starts
-# from the checkpoint of a 600k-env-step run with the paper's reward and
-# trains 150k more env steps with scenario_5_stage2.yaml's reward, in stop
-# mode: c_collision -1.0, a proximity cost before contact, and arrival ending
-# the agent's episode with r_arrival 5.0 (= 0.05 / (1 - gamma), the value the
-# critic learned for staying inside in continue mode). Stop mode is also how
-# evaluation and the robots treat an arrived agent. Pick the start with
-# --init-checkpoint, e.g.
-#   build/learner/mact_train -c deploy/configs/experiments/finetune_10_stage2.yaml \
+# Experiment (docs/RESULTS.md section 7b): the second training stage on the
+# 5-agent scenario. Starts from the checkpoint of a 600k-env-step first stage
+# on 10 agents (paper reward) and trains 150k more env steps on 5 agents with
+# scenario_5_stage2.yaml's reward, in stop mode: c_collision -1.0, a proximity
+# cost before contact, and arrival ending the agent's episode with r_arrival
+# 5.0 (= 0.05 / (1 - gamma)). Pick the start with --init-checkpoint, e.g.
+#   build/learner/mact_train -c deploy/configs/experiments/finetune_5_stage2.yaml \
 #     -a mact -s 1 --init-checkpoint runs/long/10_mact_s1/checkpoint.bin -o runs/stage2/5_mact_s1
 algorithm: mact
 scenario: deploy/configs/experiments/scenario_5_stage2.yaml

@@ -1,9 +1,8 @@
-# Experiment (docs/RESULTS.md section 7), 5 agents: the second stage on the
-# 5-agent scenario, from the same 10-agent first-stage checkpoints. Otherwise: PPO's second training stage, as
-# finetune_10_stage2.yaml for SAC / MACT: starts from the checkpoint of a
-# 600k-env-step PPO run with the paper's reward and trains 150k more env steps
-# with scenario_5_stage2.yaml's reward in stop mode. Pick the start with
-# --init-checkpoint.
+# Experiment (docs/RESULTS.md section 7b): PPO's second training stage on the
+# 5-agent scenario, as finetune_5_stage2.yaml for SAC / MACT: starts from the
+# checkpoint of a 600k-env-step PPO first stage on 10 agents and trains 150k
+# more env steps with scenario_5_stage2.yaml's reward in stop mode. Pick the
+# start with --init-checkpoint.
 algorithm: ppo                # selects the PPO trainer in mact_train
 scenario: deploy/configs/experiments/scenario_5_stage2.yaml
 init_checkpoint: runs/long/10_ppo_s1/checkpoint.bin
