@@ -11,7 +11,7 @@
 #           -a <algorithm> -s <seed> -n <env-steps> -o <out>/<agents>_<algorithm>_s<seed>
 # (algorithm ppo: deploy/configs/train_ppo_<agents>.yaml). --config: this trainer
 # YAML for every run instead. --init-from: a second training stage, each run
-# starts from RUN_DIR/<agents>_<algorithm>_s<seed>/checkpoint.bin (SAC/MACT).
+# starts from RUN_DIR/<agents>_<algorithm>_s<seed>/checkpoint.bin.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seeds="1 2 3"; agents="5 10"; algorithms="sac mact"; env_steps=""; jobs=2; out=runs/learning
