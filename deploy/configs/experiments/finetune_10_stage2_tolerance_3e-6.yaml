@@ -1,5 +1,5 @@
-# Probe (docs/RESULTS.md section 7c): finetune_10_stage2.yaml with the binding
-# discriminator tolerance of section 6a (M = 2e-5, solver rate 50 = 5000 x the default).
+# Probe (docs/RESULTS.md section 7c): finetune_10_stage2.yaml with a discriminator
+# tolerance that binds in the second stage (M = 3e-6, solver rate 300; the stage-2 energy is 1e-5..5e-5).
 # Experiment (docs/RESULTS.md section 7): the second training stage. Starts
 # from the checkpoint of a 600k-env-step run with the paper's reward and
 # trains 300k more env steps with scenario_10_stage2.yaml's reward, in stop
@@ -42,5 +42,5 @@ mixup:
 energy_model:
   hidden_sizes: [128, 128]
 beta_solver:
-  tolerance: 2.0e-5           # EXPERIMENT: M; the reference (default) uses 0.1
-  learning_rate: 50.0         # EXPERIMENT: step on log beta per unit of (E - M); default 0.01
+  tolerance: 3.0e-6           # EXPERIMENT: M; the reference (default) uses 0.1
+  learning_rate: 300.0        # EXPERIMENT: step on log beta per unit of (E - M); default 0.01
