@@ -53,11 +53,12 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
     for (const auto& a : e.agents) {
       s.path_length += a.path_length;
       ++total_agents;
-      if (!a.arrived) s.not_arrived += 1.0;
       if (a.arrived) {
         ++arrived_agents;
         s.extra_distance += a.extra_distance;
         s.extra_steps += a.extra_steps;
+      } else {
+        s.not_arrived += 1.0;
       }
     }
     if (e.success) {

@@ -239,11 +239,8 @@ struct Arena::Impl {
       result.collisions[i] = collisions;
       result.danger[i] = collisions > 0 ? 1 : 0;
       result.danger_kinds[i] = danger_kinds(counts);
-      const double proximity = config.reward.c_proximity != 0.0
-                                   ? proximity_load(config, positions, static_cast<int>(i))
-                                   : 0.0;
-      result.reward[i] = static_cast<float>(
-          compute_reward(config.reward, arrival_radius, {previous, d, collisions, proximity}));
+      result.reward[i] = static_cast<float>(compute_reward(
+          config.reward, arrival_radius, {previous, d, collisions, counts.proximity}));
       if (d < arrival_radius && !arrived[i]) {
         arrived[i] = 1;
         agents[i].arrived = true;

@@ -30,19 +30,26 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
                                          std::span<const Vec2> agent_positions, int self_index) {
   const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
   const int num_agents = static_cast<int>(agent_positions.size());
+  const double margin = config.reward.proximity_margin;
   CollisionCounts collisions;
-  const double agent_d2 = config.danger.agent_distance * config.danger.agent_distance;
+  // One pass per kind: a centre at squared distance d2 is in danger below
+  // `danger` and adds to the proximity load inside danger + margin.
+  auto visit = [&](double dx, double dy, double danger, int& count) {
+    const double d2 = dx * dx + dy * dy;
+    if (d2 < danger * danger) ++count;
+    const double band = danger + margin;
+    if (margin > 0.0 && d2 < band * band) {
+      collisions.proximity += std::clamp((band - std::hypot(dx, dy)) / margin, 0.0, 1.0);
+    }
+  };
   for (int j = 0; j < num_agents; ++j) {
     if (j == self_index) continue;
-    const double dx = agent_positions[static_cast<std::size_t>(j)].x - position.x;
-    const double dy = agent_positions[static_cast<std::size_t>(j)].y - position.y;
-    if (dx * dx + dy * dy < agent_d2) ++collisions.agents;
+    visit(agent_positions[static_cast<std::size_t>(j)].x - position.x,
+          agent_positions[static_cast<std::size_t>(j)].y - position.y, config.danger.agent_distance,
+          collisions.agents);
   }
-  const double obstacle_d2 = config.danger.obstacle_distance * config.danger.obstacle_distance;
   for (const Obstacle& o : config.arena.obstacles) {
-    const double dx = o.x - position.x;
-    const double dy = o.y - position.y;
-    if (dx * dx + dy * dy < obstacle_d2) ++collisions.obstacles;
+    visit(o.x - position.x, o.y - position.y, config.danger.obstacle_distance, collisions.obstacles);
   }
   const double touch = config.agents.radius + config.danger.wall_contact_margin;
   const double h = config.arena.half_size;
@@ -55,23 +62,7 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
 
 double proximity_load(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
                       int self_index) {
-  const double margin = config.reward.proximity_margin;
-  if (margin <= 0.0) return 0.0;
-  const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
-  auto band = [margin](double dx, double dy, double danger) {
-    const double d = std::hypot(dx, dy);
-    return std::clamp((danger + margin - d) / margin, 0.0, 1.0);
-  };
-  double load = 0.0;
-  for (std::size_t j = 0; j < agent_positions.size(); ++j) {
-    if (static_cast<int>(j) == self_index) continue;
-    load += band(agent_positions[j].x - position.x, agent_positions[j].y - position.y,
-                 config.danger.agent_distance);
-  }
-  for (const Obstacle& o : config.arena.obstacles) {
-    load += band(o.x - position.x, o.y - position.y, config.danger.obstacle_distance);
-  }
-  return load;
+  return count_collisions_by_kind(config, agent_positions, self_index).proximity;
 }
 
 }  // namespace mact::common

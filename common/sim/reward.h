@@ -33,6 +33,9 @@ struct CollisionCounts {
   int agents = 0;     ///< other agents within danger.agent_distance
   int obstacles = 0;  ///< cylinders within danger.obstacle_distance
   int walls = 0;      ///< walls touched
+  /// proximity_load() of the same positions (computed in the same pass over
+  /// neighbours and cylinders); 0 when reward.proximity_margin is 0.
+  double proximity = 0.0;
   int total() const { return agents + obstacles + walls; }
 };
 
@@ -50,6 +53,7 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
 /// The shaping load of RewardConfig::c_proximity for agent `self_index`: the
 /// sum over other agents and obstacles of clamp((danger distance + margin - d)
 /// / margin, 0, 1), d the centre distance; 0 when proximity_margin is 0.
+/// count_collisions_by_kind(...).proximity.
 double proximity_load(const ScenarioConfig& config, std::span<const Vec2> agent_positions,
                       int self_index);
 

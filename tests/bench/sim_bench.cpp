@@ -22,10 +22,7 @@ ScenarioConfig bench_config(int velocity_iterations, int position_iterations) {
   return config;
 }
 
-// Args: velocity iterations, position iterations.
-void BM_ArenaStep10Agents(benchmark::State& state) {
-  const ScenarioConfig config =
-      bench_config(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+void run_arena_steps(benchmark::State& state, const ScenarioConfig& config) {
   Arena arena(config);
   std::uint64_t episode = 0;
   arena.reset(derive_seed(1, episode));
@@ -49,7 +46,23 @@ void BM_ArenaStep10Agents(benchmark::State& state) {
                          benchmark::Counter::kIsRate);
   state.counters["episodes"] = static_cast<double>(episode);
 }
+
+// Args: velocity iterations, position iterations.
+void BM_ArenaStep10Agents(benchmark::State& state) {
+  run_arena_steps(state, bench_config(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+}
 BENCHMARK(BM_ArenaStep10Agents)->Args({6, 2})->Args({8, 3})->Args({4, 1});
+
+// The second training stage's reward (docs/RESULTS.md section 7): the
+// proximity cost on, so every step also sums the band load of every agent.
+void BM_ArenaStep10AgentsProximity(benchmark::State& state) {
+  ScenarioConfig config = bench_config(6, 2);
+  config.reward.c_collision = -1.0;
+  config.reward.c_proximity = -0.2;
+  config.reward.proximity_margin = 0.04;
+  run_arena_steps(state, config);
+}
+BENCHMARK(BM_ArenaStep10AgentsProximity);
 
 // Throughput of a batch of 16 arenas (one contiguous observation buffer).
 void BM_ArenaBatch16x10Agents(benchmark::State& state) {
