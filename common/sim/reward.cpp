@@ -34,22 +34,25 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
   CollisionCounts collisions;
   // One pass per kind: a centre at squared distance d2 is in danger below
   // `danger` and adds to the proximity load inside danger + margin.
-  auto visit = [&](double dx, double dy, double danger, int& count) {
+  // `band_margin` is the proximity band's width for this kind (0 = no load).
+  auto visit = [&](double dx, double dy, double danger, double band_margin, int& count) {
     const double d2 = dx * dx + dy * dy;
     if (d2 < danger * danger) ++count;
-    const double band = danger + margin;
-    if (margin > 0.0 && d2 < band * band) {
-      collisions.proximity += std::clamp((band - std::hypot(dx, dy)) / margin, 0.0, 1.0);
+    const double band = danger + band_margin;
+    if (band_margin > 0.0 && d2 < band * band) {
+      collisions.proximity += std::clamp((band - std::hypot(dx, dy)) / band_margin, 0.0, 1.0);
     }
   };
   for (int j = 0; j < num_agents; ++j) {
     if (j == self_index) continue;
     visit(agent_positions[static_cast<std::size_t>(j)].x - position.x,
           agent_positions[static_cast<std::size_t>(j)].y - position.y, config.danger.agent_distance,
-          collisions.agents);
+          margin, collisions.agents);
   }
+  const double obstacle_margin = config.reward.proximity_obstacles ? margin : 0.0;
   for (const Obstacle& o : config.arena.obstacles) {
-    visit(o.x - position.x, o.y - position.y, config.danger.obstacle_distance, collisions.obstacles);
+    visit(o.x - position.x, o.y - position.y, config.danger.obstacle_distance, obstacle_margin,
+          collisions.obstacles);
   }
   const double touch = config.agents.radius + config.danger.wall_contact_margin;
   const double h = config.arena.half_size;

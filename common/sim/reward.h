@@ -51,7 +51,8 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
                                          std::span<const Vec2> agent_positions, int self_index);
 
 /// The shaping load of RewardConfig::c_proximity for agent `self_index`: the
-/// sum over other agents and obstacles of clamp((danger distance + margin - d)
+/// sum over other agents and obstacles (agents only when
+/// reward.proximity_obstacles is false) of clamp((danger distance + margin - d)
 /// / margin, 0, 1), d the centre distance; 0 when proximity_margin is 0.
 /// count_collisions_by_kind(...).proximity.
 double proximity_load(const ScenarioConfig& config, std::span<const Vec2> agent_positions,

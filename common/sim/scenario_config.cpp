@@ -209,6 +209,7 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   reward.read("c_collision", config.reward.c_collision);
   reward.read("c_proximity", config.reward.c_proximity);
   reward.read("proximity_margin", config.reward.proximity_margin);
+  reward.read("proximity_obstacles", config.reward.proximity_obstacles);
   reward.finish();
 
   FieldReader observation = root.child("observation");

@@ -106,6 +106,9 @@ struct RewardConfig {
   /// Width of the shaping band outside the danger distances, metres, >= 0;
   /// must be > 0 when c_proximity != 0.
   double proximity_margin = 0.0;
+  /// Whether the proximity cost also counts the obstacles (true, the default)
+  /// or only the other agents (false). Danger and collisions count both either way.
+  bool proximity_obstacles = true;
 };
 
 struct ObservationConfig {

@@ -45,6 +45,7 @@ reward:                     # r = w_goal*(d_prev - d) + r_arrival + c_collision 
   c_proximity: 0.0          # not in the paper (0 = off): shaping cost before contact, <= 0, times
                             # the sum over agents/obstacles of clamp((danger distance + margin - d) / margin, 0, 1)
   proximity_margin: 0.0     # m; width of that band outside the danger distances (> 0 when c_proximity is set)
+  proximity_obstacles: true # the proximity cost counts obstacles too (false: other agents only)
 
 observation:                # hashed into the observation spec
   perception_range: 0.4     # m; farther neighbours/obstacles are not observed

@@ -69,6 +69,14 @@ TEST(RewardTest, ProximityCostRampsOverTheBandOutsideTheDangerDistances) {
   EXPECT_NEAR(proximity_load(c, touching, 0), 1.0, 1e-12);
   EXPECT_NEAR(compute_reward(c.reward, 0.03, {0.5, 0.5, 1, 1.0}), -0.35 - 0.2, 1e-9);
   EXPECT_NEAR(compute_reward(c.reward, 0.03, {0.5, 0.5, 0, 0.5}), -0.1, 1e-9);
+  // Agents only: the obstacle's 0.5 drops out, the neighbour's 0.5 stays, and
+  // danger still counts the obstacle.
+  c.reward.proximity_obstacles = false;
+  EXPECT_NEAR(proximity_load(c, p, 0), 0.5, 1e-12);
+  EXPECT_NEAR(proximity_load(c, p, 1), 0.5, 1e-12);
+  std::vector<Vec2> at_obstacle = {{0.12, 0.0}};
+  EXPECT_EQ(proximity_load(c, at_obstacle, 0), 0.0);
+  EXPECT_EQ(count_collisions_by_kind(c, at_obstacle, 0).obstacles, 1);
 }
 
 }  // namespace
