@@ -55,8 +55,9 @@ for n in 5 10; do
     echo "$n agents: SAC's final mean success $(awk -v v="$sac_final" 'BEGIN{printf "%.1f%%", 100*v}') at $sac_steps env steps;" \
       "MACT's mean curve first reaches it at ${hit:-no point within the budget} env steps" \
       "$( [ -n "${hit:-}" ] && awk -v h="$hit" -v s="$sac_steps" 'BEGIN{printf "(%.0f%% of SAC'"'"'s steps)", 100*h/s}')," \
-      "and SAC's final return $(printf %.1f "$sac_return") at ${hit_r:-no point within the budget}" \
-      "$( [ -n "${hit_r:-}" ] && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "env steps (%.0f%%)", 100*h/s}')." >> "$summary"
+      "and SAC's final return $(printf %.1f "$sac_return") at $( [ -n "${hit_r:-}" ] \
+        && awk -v h="$hit_r" -v s="$sac_steps" 'BEGIN{printf "%s env steps (%.0f%%)", h, 100*h/s}' \
+        || echo "no point within the budget")." >> "$summary"
     rm -f "$out/.sac_$n" "$out/.mact_$n"
   fi
 done
