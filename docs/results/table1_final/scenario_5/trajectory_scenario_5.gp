@@ -55,7 +55,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'ppo_s1 (success, 565 steps, 18 coll.)'
+set title 'ppo_s1 (success, 574 steps, 11 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_ppo_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -74,7 +74,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'ppo_s2 (success, 585 steps, 11 coll.)'
+set title 'ppo_s2 (success, 618 steps, 11 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_ppo_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -93,7 +93,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'ppo_s3 (success, 511 steps, 8 coll.)'
+set title 'ppo_s3 (failed, 1000 steps, 11 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_ppo_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -112,7 +112,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'sac_s1 (success, 496 steps, 0 coll.)'
+set title 'sac_s1 (success, 481 steps, 0 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_sac_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -150,7 +150,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'sac_s3 (success, 487 steps, 0 coll.)'
+set title 'sac_s3 (success, 470 steps, 0 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_sac_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -169,7 +169,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'mact_s1 (success, 474 steps, 0 coll.)'
+set title 'mact_s1 (success, 477 steps, 0 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_mact_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -188,7 +188,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'mact_s2 (success, 475 steps, 0 coll.)'
+set title 'mact_s2 (success, 476 steps, 0 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_mact_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
@@ -207,7 +207,7 @@ set object 7 circle at -0.278163,-0.840313 size 0.03 fs empty border lc rgb 'bla
 set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'black'
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
-set title 'mact_s3 (success, 491 steps, 0 coll.)'
+set title 'mact_s3 (success, 476 steps, 0 coll.)'
 plot for [i=0:4] 'docs/results/table1_final/scenario_5/trajectory_scenario_5_mact_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
