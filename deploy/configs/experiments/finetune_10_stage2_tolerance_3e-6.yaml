@@ -1,5 +1,7 @@
 # Probe (docs/RESULTS.md section 7c): finetune_10_stage2.yaml with a discriminator
 # tolerance that binds in the second stage (M = 3e-6, solver rate 300; the stage-2 energy is 1e-5..5e-5).
+# MACT's recipe (section 7d) starts it from the first stage with M = 2e-5:
+#   --init-checkpoint runs/experiments/train_10_tolerance_2e-5_mact_s1/checkpoint.bin
 # Experiment (docs/RESULTS.md section 7): the second training stage. Starts
 # from the checkpoint of a 600k-env-step run with the paper's reward and
 # trains 300k more env steps with scenario_10_stage2.yaml's reward, in stop

@@ -1,5 +1,7 @@
 # Experiment (docs/RESULTS.md section 7d): finetune_5_stage2.yaml with a discriminator
 # tolerance that binds in the second stage (M = 3e-6, solver rate 300; the stage-2 energy is 1e-5..5e-5).
+# MACT's recipe (section 7d) starts it from the first stage with M = 2e-5:
+#   --init-checkpoint runs/experiments/train_10_tolerance_2e-5_mact_s1/checkpoint.bin
 # Experiment (docs/RESULTS.md section 7b): the second training stage on the
 # 5-agent scenario. Starts from the checkpoint of a 600k-env-step first stage
 # on 10 agents (paper reward) and trains 150k more env steps on 5 agents with
