@@ -33,8 +33,8 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
   const double margin = config.reward.proximity_margin;
   CollisionCounts collisions;
   // One pass per kind: a centre at squared distance d2 is in danger below
-  // `danger` and adds to the proximity load inside danger + margin.
-  // `band_margin` is the proximity band's width for this kind (0 = no load).
+  // `danger` and adds to the proximity load inside danger + band_margin
+  // (the band's width for this kind; 0 = no load).
   auto visit = [&](double dx, double dy, double danger, double band_margin, int& count) {
     const double d2 = dx * dx + dy * dy;
     if (d2 < danger * danger) ++count;

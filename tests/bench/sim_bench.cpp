@@ -49,7 +49,8 @@ void run_arena_steps(benchmark::State& state, const ScenarioConfig& config) {
 
 // Args: velocity iterations, position iterations.
 void BM_ArenaStep10Agents(benchmark::State& state) {
-  run_arena_steps(state, bench_config(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
+  run_arena_steps(state,
+                  bench_config(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
 }
 BENCHMARK(BM_ArenaStep10Agents)->Args({6, 2})->Args({8, 3})->Args({4, 1});
 

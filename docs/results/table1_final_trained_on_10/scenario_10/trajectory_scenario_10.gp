@@ -1,5 +1,5 @@
 set terminal pngcairo size 4620,460 noenhanced font 'sans,10'
-set output 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10.png'
+set output 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10.png'
 set datafile separator ','
 set size ratio -1
 unset key
@@ -23,7 +23,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'apf (success, 714 steps, 0 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_apf.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_apf.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -52,7 +52,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'orca (success, 465 steps, 0 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_orca.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_orca.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -81,7 +81,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s1 (failed, 1000 steps, 46 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_ppo_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_ppo_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -110,7 +110,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s2 (success, 655 steps, 33 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_ppo_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_ppo_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -139,7 +139,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s3 (success, 482 steps, 27 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_ppo_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_ppo_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -168,7 +168,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s1 (success, 479 steps, 4 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_sac_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_sac_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -197,7 +197,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s2 (success, 478 steps, 0 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_sac_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_sac_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -226,7 +226,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s3 (success, 508 steps, 0 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_sac_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_sac_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -255,7 +255,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s1 (success, 496 steps, 0 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_mact_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_mact_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -284,7 +284,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s2 (success, 492 steps, 4 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_mact_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_mact_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304
@@ -313,7 +313,7 @@ set object 13 circle at 0.332725,0.793077 size 0.03 fs empty border lc rgb 'blac
 set object 14 circle at -0.214941,0.836726 size 0.03 fs empty border lc rgb 'black'
 set object 15 circle at -0.689864,0.411236 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s3 (success, 499 steps, 1 coll.)'
-plot for [i=0:9] 'runs/s4/table1_final_on10/scenario_10/trajectory_scenario_10_mact_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:9] 'docs/results/table1_final_trained_on_10/scenario_10/trajectory_scenario_10_mact_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.681838,0.5741
 0.251036,0.819304

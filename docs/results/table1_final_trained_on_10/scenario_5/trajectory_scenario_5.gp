@@ -1,5 +1,5 @@
 set terminal pngcairo size 4620,460 noenhanced font 'sans,10'
-set output 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5.png'
+set output 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5.png'
 set datafile separator ','
 set size ratio -1
 unset key
@@ -18,7 +18,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'apf (success, 530 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_apf.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_apf.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -37,7 +37,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'orca (success, 427 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_orca.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_orca.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -56,7 +56,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s1 (success, 477 steps, 17 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_ppo_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_ppo_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -75,7 +75,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s2 (success, 817 steps, 17 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_ppo_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_ppo_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -94,7 +94,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'ppo_s3 (success, 661 steps, 9 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_ppo_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_ppo_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -113,7 +113,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s1 (success, 481 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_sac_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_sac_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -132,7 +132,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s2 (success, 469 steps, 1 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_sac_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_sac_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -151,7 +151,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'sac_s3 (failed, 1000 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_sac_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_sac_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -170,7 +170,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s1 (success, 565 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_mact_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_mact_s1.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -189,7 +189,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s2 (success, 480 steps, 0 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_mact_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_mact_s2.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
@@ -208,7 +208,7 @@ set object 8 circle at 0.739062,-0.446152 size 0.03 fs empty border lc rgb 'blac
 set object 9 circle at 0.757418,0.481291 size 0.03 fs empty border lc rgb 'black'
 set object 10 circle at -0.253757,0.773842 size 0.03 fs empty border lc rgb 'black'
 set title 'mact_s3 (success, 474 steps, 1 coll.)'
-plot for [i=0:4] 'runs/s4/table1_final_on10/scenario_5/trajectory_scenario_5_mact_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
+plot for [i=0:4] 'docs/results/table1_final_trained_on_10/scenario_5/trajectory_scenario_5_mact_s3.csv' every ::1 using (column(2+2*i)):(column(3+2*i)) with lines lw 2 lc (i+1), '-' using 1:2 with points pt 7 ps 0.8 lc rgb 'black'
 0.83903,0.0072266
 0.214171,0.865231
 -0.70163,0.491928
