@@ -96,6 +96,11 @@ TrainerConfig load_trainer_config(const std::string& path) {
   mixup.read("enabled", config.mixup.enabled);
   mixup.read("initial_beta", config.mixup.initial_beta);
   mixup.read("adapt_beta", config.mixup.adapt_beta);
+  if (mixup.has("max_reward_gap")) {
+    float gap = 0;
+    mixup.read("max_reward_gap", gap);
+    config.mixup.max_reward_gap = gap;
+  }
   mixup.finish();
 
   common::FieldReader energy = reader.child("energy_model");
@@ -167,7 +172,7 @@ struct LocalTrainer::Impl {
     const int batch = config.sac.batch_size;
     if (use_mixup() && beta > 0.0f) {
       buffer.sample_with_successor(batch, rng, batch_t, batch_t1);
-      mix(batch_t, batch_t1, beta, rng, mixed);
+      mix(batch_t, batch_t1, beta, rng, mixed, nullptr, config.mixup.reward_gap_limit());
       last_stats = sac.update(mixed);
     } else {
       buffer.sample(batch, rng, batch_t);

@@ -10,10 +10,14 @@ namespace mact::learner {
 void MixupConfig::validate() const {
   common::require(std::isfinite(initial_beta) && initial_beta > 0.0f && initial_beta <= 1.0f,
                   "mixup", "initial_beta", initial_beta, "finite and in (0, 1]");
+  if (max_reward_gap) {
+    common::require(std::isfinite(*max_reward_gap) && *max_reward_gap >= 0.0f, "mixup",
+                    "max_reward_gap", *max_reward_gap, "finite and >= 0");
+  }
 }
 
 void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
-         TransitionBatch& out, Eigen::VectorXf* eps_out) {
+         TransitionBatch& out, Eigen::VectorXf* eps_out, float max_reward_gap) {
   MACT_CHECK(&out != &t && &out != &t1) << "mix() output must not alias its inputs";
   MACT_CHECK(t.obs.rows() == t1.obs.rows() && t.obs.cols() == t1.obs.cols() &&
              t.action.cols() == t1.action.cols() && t.next_obs.cols() == t1.next_obs.cols() &&
@@ -39,7 +43,8 @@ void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common
   for (int k = 0; k < n; ++k) {
     // eps * a + (1 - eps) * b (not b + eps * (a - b)) keeps eps = 0 and eps = 1
     // exact endpoints.
-    const float eps = sample_eps(rng);
+    const float drawn = sample_eps(rng);
+    const float eps = std::abs(t.reward[k] - t1.reward[k]) > max_reward_gap ? 1.0f : drawn;
     const float rest = 1.0f - eps;
     out.obs.row(k) = eps * t.obs.row(k) + rest * t1.obs.row(k);
     out.action.row(k) = eps * t.action.row(k) + rest * t1.action.row(k);

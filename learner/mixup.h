@@ -5,6 +5,8 @@
 /// applied with the same eps to all five fields (s, a, r, s', d).
 
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <random>
 
 #include <Eigen/Core>
@@ -25,8 +27,18 @@ struct MixupConfig {
   /// true: the discriminator's BetaSolver tunes beta; false: initial_beta
   /// stays fixed.
   bool adapt_beta = true;
+  /// Not in the paper (off when absent): a pair whose two rewards differ by
+  /// more than this is not mixed (eps = 1, the sample is T_t unchanged). A
+  /// reward jump between consecutive steps (contact starts or ends, arrival)
+  /// marks a step where the transition is not smooth, so their interpolation
+  /// is not a transition the environment could produce. Finite and >= 0.
+  std::optional<float> max_reward_gap;
 
   void validate() const;
+  /// max_reward_gap, or +infinity when absent (every pair is mixed).
+  float reward_gap_limit() const {
+    return max_reward_gap.value_or(std::numeric_limits<float>::infinity());
+  }
   /// The beta to pass to mix(): current_beta when enabled, else 0 (plain SAC).
   float mix_beta(float current_beta) const { return enabled ? current_beta : 0.0f; }
 };
@@ -59,9 +71,13 @@ class SymmetricBetaSampler {
 /// out = eps * t + (1 - eps) * t1 row by row, with one eps ~ Beta(beta, beta)
 /// per row shared by obs, action, reward, next_obs and terminal. t and t1
 /// must have the same rows and dims (checked). beta <= 0 means no mixup: out
-/// is a bit-identical copy of t, eps is 1 and rng is not used. eps_out, when
-/// given, receives the per-row eps (batch). out must not alias t or t1.
+/// is a bit-identical copy of t, eps is 1 and rng is not used. A row whose
+/// rewards differ by more than max_reward_gap (|r_t - r_t1| > gap) is T_t
+/// exactly with eps 1; its eps is still drawn, so the rng stream and the
+/// other rows do not depend on the gap. eps_out, when given, receives the
+/// per-row eps (batch). out must not alias t or t1.
 void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
-         TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr);
+         TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr,
+         float max_reward_gap = std::numeric_limits<float>::infinity());
 
 }  // namespace mact::learner

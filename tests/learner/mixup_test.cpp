@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,54 @@ TEST(Mixup, ConfigIsValidated) {
   config.initial_beta = 1.5f;
   EXPECT_THROW(config.validate(), common::ConfigError);
   config.initial_beta = std::nanf("");
+  EXPECT_THROW(config.validate(), common::ConfigError);
+}
+
+TEST(Mixup, PairsAcrossARewardJumpAreNotMixed) {
+  // Rewards in [-3, 3]: with a gap limit of 2 some rows jump and some do not.
+  common::Rng rng(4);
+  const TransitionBatch t = random_batch(400, 5, 2, rng);
+  const TransitionBatch t1 = random_batch(400, 5, 2, rng);
+  common::Rng plain_rng(11);
+  common::Rng gap_rng(11);
+  TransitionBatch plain;
+  TransitionBatch guarded;
+  Eigen::VectorXf plain_eps;
+  Eigen::VectorXf guarded_eps;
+  mix(t, t1, 0.5f, plain_rng, plain, &plain_eps);
+  mix(t, t1, 0.5f, gap_rng, guarded, &guarded_eps, 2.0f);
+  int jumps = 0;
+  for (int i = 0; i < t.size(); ++i) {
+    if (std::abs(t.reward[i] - t1.reward[i]) > 2.0f) {
+      ++jumps;
+      EXPECT_EQ(guarded_eps[i], 1.0f);
+      EXPECT_TRUE(guarded.obs.row(i) == t.obs.row(i));
+      EXPECT_TRUE(guarded.next_obs.row(i) == t.next_obs.row(i));
+      EXPECT_TRUE(guarded.action.row(i) == t.action.row(i));
+      EXPECT_EQ(guarded.reward[i], t.reward[i]);
+      EXPECT_EQ(guarded.terminal[i], t.terminal[i]);
+    } else {
+      // Same rng stream: a row without a jump is mixed exactly as without the limit.
+      EXPECT_EQ(guarded_eps[i], plain_eps[i]);
+      EXPECT_TRUE(guarded.obs.row(i) == plain.obs.row(i));
+      EXPECT_EQ(guarded.reward[i], plain.reward[i]);
+    }
+  }
+  // |U - U'| > 2 for U, U' ~ U(-3, 3) has probability 2/9: ~89 of 400 rows.
+  EXPECT_GT(jumps, 50);
+  EXPECT_LT(jumps, 130);
+  EXPECT_TRUE(gap_rng == plain_rng) << "the limit must not change how much randomness is used";
+}
+
+TEST(Mixup, RewardGapIsValidated) {
+  MixupConfig config;
+  EXPECT_EQ(config.reward_gap_limit(), std::numeric_limits<float>::infinity());
+  config.max_reward_gap = 0.5f;
+  EXPECT_NO_THROW(config.validate());
+  EXPECT_EQ(config.reward_gap_limit(), 0.5f);
+  config.max_reward_gap = -0.1f;
+  EXPECT_THROW(config.validate(), common::ConfigError);
+  config.max_reward_gap = std::numeric_limits<float>::infinity();
   EXPECT_THROW(config.validate(), common::ConfigError);
 }
 

@@ -1,6 +1,10 @@
 // SAC with parameter sharing learns the 2-agent arena task (no obstacles)
 // inside the test suite: the in-process trainer end to end, evaluated on the
 // fixed evaluation seeds with the deterministic policy.
+#include <cstdio>
+#include <fstream>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "actor/evaluation.h"
@@ -72,6 +76,26 @@ TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
   TrainerConfig wider = stage2;
   wider.sac.hidden_sizes = {64, 64};
   EXPECT_THROW(LocalTrainer{wider}, common::ConfigError);
+}
+
+TEST(TrainerConfigFile, MixupRewardGapIsOptionalAndChecked) {
+  // The shipped configs: absent in the reference recipe, 0.5 in its experiment.
+  EXPECT_FALSE(load_trainer_config("deploy/configs/train_10.yaml").mixup.max_reward_gap);
+  const TrainerConfig gap = load_trainer_config(
+      "deploy/configs/experiments/finetune_10_stage2_tolerance_3e-6_reward_gap.yaml");
+  ASSERT_TRUE(gap.mixup.max_reward_gap);
+  EXPECT_EQ(*gap.mixup.max_reward_gap, 0.5f);
+  EXPECT_EQ(gap.mixup.reward_gap_limit(), 0.5f);
+
+  const std::string path = testing::TempDir() + "/mact_negative_gap.yaml";
+  std::ofstream(path) << "scenario: deploy/configs/scenario_5.yaml\nmixup:\n  max_reward_gap: -1\n";
+  try {
+    load_trainer_config(path);
+    ADD_FAILURE() << "a negative max_reward_gap was accepted";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("mixup.max_reward_gap"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
 }
 
 }  // namespace
