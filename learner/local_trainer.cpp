@@ -12,6 +12,7 @@
 #include "common/check.h"
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena_batch.h"
+#include "common/sim/observation.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
 #include "learner/continuous_buffer.h"
@@ -101,6 +102,11 @@ TrainerConfig load_trainer_config(const std::string& path) {
     mixup.read("max_reward_gap", gap);
     config.mixup.max_reward_gap = gap;
   }
+  if (mixup.has("max_slot_jump")) {
+    float jump = 0;
+    mixup.read("max_slot_jump", jump);
+    config.mixup.max_slot_jump = jump;
+  }
   mixup.finish();
 
   common::FieldReader energy = reader.child("energy_model");
@@ -133,13 +139,25 @@ struct LocalTrainer::Impl {
         energy_rng(common::derive_seed(c.seed, 3)),
         energy_model(c.energy, obs_dim, common::Arena::kActionDim, energy_rng),
         beta_solver(solver_config(c)),
-        rng(common::derive_seed(c.seed, 4)) {
+        rng(common::derive_seed(c.seed, 4)),
+        mix_guard(make_mix_guard(c.mixup, arenas.arena(0).obs_spec())) {
     beta = c.algorithm == Algorithm::kMact ? c.mixup.mix_beta(c.mixup.initial_beta) : 0.0f;
     if (!c.init_checkpoint.empty()) {
       sac.load_checkpoint(c.init_checkpoint);
       spdlog::info("starting from {}: {} earlier updates, alpha {:.4f}", c.init_checkpoint,
                    sac.update_count(), sac.alpha());
     }
+  }
+
+  static MixGuard make_mix_guard(const MixupConfig& mixup, const common::ObservationSpec& spec) {
+    MixGuard guard;
+    guard.max_reward_gap = mixup.reward_gap_limit();
+    if (mixup.max_slot_jump) {
+      const std::vector<float> limits = common::slot_jump_limits(spec, *mixup.max_slot_jump);
+      guard.max_obs_jump = Eigen::Map<const Eigen::VectorXf>(limits.data(),
+                                                             static_cast<Eigen::Index>(limits.size()));
+    }
+    return guard;
   }
 
   // mixup.initial_beta is the one source of the starting beta.
@@ -172,7 +190,10 @@ struct LocalTrainer::Impl {
     const int batch = config.sac.batch_size;
     if (use_mixup() && beta > 0.0f) {
       buffer.sample_with_successor(batch, rng, batch_t, batch_t1);
-      mix(batch_t, batch_t1, beta, rng, mixed, nullptr, config.mixup.reward_gap_limit());
+      int unmixed = 0;
+      mix(batch_t, batch_t1, beta, rng, mixed, nullptr, mix_guard, &unmixed);
+      unmixed_rows += unmixed;
+      mixed_rows += batch;
       last_stats = sac.update(mixed);
     } else {
       buffer.sample(batch, rng, batch_t);
@@ -196,6 +217,9 @@ struct LocalTrainer::Impl {
   discriminator::EnergyModel energy_model;
   discriminator::BetaSolver beta_solver;
   common::Rng rng;
+  MixGuard mix_guard;
+  std::int64_t mixed_rows = 0;    // samples drawn for mixup
+  std::int64_t unmixed_rows = 0;  // of those, rejected by mix_guard
   float beta = 0.0f;
   float last_energy = 0.0f;
   std::int64_t updates = 0;
@@ -293,6 +317,10 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
                    env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
                    steps_per_second, updates_per_second, m.buffer.size(), m.last_stats.mean_q,
                    m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
+      if (m.mixed_rows > 0 && (config_.mixup.max_reward_gap || config_.mixup.max_slot_jump)) {
+        spdlog::info("          mixup guard: {:.2f}% of samples not mixed",
+                     100.0 * static_cast<double>(m.unmixed_rows) / static_cast<double>(m.mixed_rows));
+      }
     }
   }
   evaluate_now();

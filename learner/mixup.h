@@ -33,6 +33,17 @@ struct MixupConfig {
   /// marks a step where the transition is not smooth, so their interpolation
   /// is not a transition the environment could produce. Finite and >= 0.
   std::optional<float> max_reward_gap;
+  /// Not in the paper (off when absent): a pair is mixed only if every
+  /// neighbour and obstacle slot of its observations holds the same object in
+  /// both steps - no presence flag changes and no present slot's position
+  /// moves more than this (in units of the perception range) - for s_t vs
+  /// s_{t+1} and for s_{t+1} vs s_{t+2}. Otherwise eps = 1. Slots are sorted
+  /// nearest first and absent slots are zeros, so mixing across a change of
+  /// occupant puts a phantom object between two real ones (or at half the
+  /// distance of one entering the range). One step moves a slot by at most
+  /// ~0.2 range units (a turn at full rate), so 0.25 catches swaps of objects
+  /// further apart than 0.1 m. Finite and > 0.
+  std::optional<float> max_slot_jump;
 
   void validate() const;
   /// max_reward_gap, or +infinity when absent (every pair is mixed).
@@ -68,16 +79,27 @@ class SymmetricBetaSampler {
   std::gamma_distribution<double> gamma_;
 };
 
+/// Which pairs mix() leaves unmixed (eps = 1, the sample is T_t exactly).
+/// The defaults mix every pair.
+struct MixGuard {
+  /// |r_t - r_{t+1}| above this: not mixed.
+  float max_reward_gap = std::numeric_limits<float>::infinity();
+  /// Empty, or one limit per observation feature: a row is not mixed if any
+  /// |s_{t+1}[j] - s_t[j]| or |s_{t+2}[j] - s_{t+1}[j]| exceeds limit j
+  /// (compares obs and next_obs of t and t1). +infinity: feature not checked.
+  Eigen::VectorXf max_obs_jump;
+};
+
 /// out = eps * t + (1 - eps) * t1 row by row, with one eps ~ Beta(beta, beta)
 /// per row shared by obs, action, reward, next_obs and terminal. t and t1
 /// must have the same rows and dims (checked). beta <= 0 means no mixup: out
-/// is a bit-identical copy of t, eps is 1 and rng is not used. A row whose
-/// rewards differ by more than max_reward_gap (|r_t - r_t1| > gap) is T_t
-/// exactly with eps 1; its eps is still drawn, so the rng stream and the
-/// other rows do not depend on the gap. eps_out, when given, receives the
-/// per-row eps (batch). out must not alias t or t1.
+/// is a bit-identical copy of t, eps is 1 and rng is not used. A row the
+/// guard rejects is T_t exactly with eps 1; its eps is still drawn, so the
+/// rng stream and the other rows do not depend on the guard. eps_out, when
+/// given, receives the per-row eps (batch); unmixed_out the number of rows
+/// the guard rejected. out must not alias t or t1.
 void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common::Rng& rng,
-         TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr,
-         float max_reward_gap = std::numeric_limits<float>::infinity());
+         TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr, const MixGuard& guard = {},
+         int* unmixed_out = nullptr);
 
 }  // namespace mact::learner

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "common/check.h"
 
@@ -94,6 +95,25 @@ ObservationSpec make_observation_spec(const ScenarioConfig& config) {
   spec.turn_rate_scale = config.omega_max();
   spec.relative_speed_scale = 2.0 * config.agents.v_max;
   return spec;
+}
+
+std::vector<float> slot_jump_limits(const ObservationSpec& spec, float position_jump) {
+  std::vector<float> limits(static_cast<std::size_t>(spec.dim()),
+                            std::numeric_limits<float>::infinity());
+  auto slot = [&](int first, int features) {
+    limits[static_cast<std::size_t>(first)] = position_jump;      // relative x
+    limits[static_cast<std::size_t>(first + 1)] = position_jump;  // relative y
+    limits[static_cast<std::size_t>(first + features - 1)] = 0.5f;  // presence
+  };
+  for (int k = 0; k < spec.max_neighbours; ++k) {
+    slot(spec.neighbour_offset() + k * ObservationSpec::kNeighbourFeatures,
+         ObservationSpec::kNeighbourFeatures);
+  }
+  for (int m = 0; m < spec.max_obstacles; ++m) {
+    slot(spec.obstacle_offset() + m * ObservationSpec::kObstacleFeatures,
+         ObservationSpec::kObstacleFeatures);
+  }
+  return limits;
 }
 
 void build_observation(const ObservationSpec& spec, const ObservationInput& input, float* out) {

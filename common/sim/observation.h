@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "common/sim/scenario_config.h"
 #include "common/sim/types.h"
@@ -98,6 +99,13 @@ struct ObservationInput {
   /// Walls at x, y = +-arena_half_size, metres.
   double arena_half_size = 1.0;
 };
+
+/// Per-feature limits on the change between two consecutive observations of
+/// one agent under which every neighbour and obstacle slot still holds the
+/// same object: position_jump (range units) on the slots' relative
+/// positions, 0.5 on their presence flags (0 or 1), +infinity on every other
+/// feature. spec.dim() entries. Used by the learner's mixup guard.
+std::vector<float> slot_jump_limits(const ObservationSpec& spec, float position_jump);
 
 /// Writes spec.dim() floats to `out`. Allocation-free.
 void build_observation(const ObservationSpec& spec, const ObservationInput& input, float* out);

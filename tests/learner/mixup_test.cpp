@@ -162,7 +162,10 @@ TEST(Mixup, PairsAcrossARewardJumpAreNotMixed) {
   Eigen::VectorXf plain_eps;
   Eigen::VectorXf guarded_eps;
   mix(t, t1, 0.5f, plain_rng, plain, &plain_eps);
-  mix(t, t1, 0.5f, gap_rng, guarded, &guarded_eps, 2.0f);
+  MixGuard guard;
+  guard.max_reward_gap = 2.0f;
+  int unmixed = -1;
+  mix(t, t1, 0.5f, gap_rng, guarded, &guarded_eps, guard, &unmixed);
   int jumps = 0;
   for (int i = 0; i < t.size(); ++i) {
     if (std::abs(t.reward[i] - t1.reward[i]) > 2.0f) {
@@ -180,10 +183,46 @@ TEST(Mixup, PairsAcrossARewardJumpAreNotMixed) {
       EXPECT_EQ(guarded.reward[i], plain.reward[i]);
     }
   }
-  // |U - U'| > 2 for U, U' ~ U(-3, 3) has probability 2/9: ~89 of 400 rows.
-  EXPECT_GT(jumps, 50);
-  EXPECT_LT(jumps, 130);
+  // |U - U'| > 2 for U, U' ~ U(-3, 3) has probability (6 - 2)^2 / 6^2 = 4/9:
+  // ~178 of 400 rows (standard deviation ~10).
+  EXPECT_GT(jumps, 140);
+  EXPECT_LT(jumps, 220);
+  EXPECT_EQ(unmixed, jumps);
   EXPECT_TRUE(gap_rng == plain_rng) << "the limit must not change how much randomness is used";
+}
+
+TEST(Mixup, PairsWhoseObservationJumpsAreNotMixed) {
+  // Feature 1 limited to 0.5 (in obs and next_obs), the others free.
+  common::Rng rng(6);
+  TransitionBatch t = random_batch(4, 3, 1, rng);
+  TransitionBatch t1 = random_batch(4, 3, 1, rng);
+  t.reward.setZero();
+  t1.reward.setZero();
+  t.obs.col(1).setZero();
+  t.next_obs.col(1).setZero();
+  t1.obs.col(1) << 0.4f, 0.6f, 0.0f, -0.4f;       // row 1 jumps in obs
+  t1.next_obs.col(1) << 0.0f, 0.0f, -0.7f, 0.4f;  // row 2 jumps in next_obs
+  t1.obs.col(0).setConstant(100.0f);              // unlimited feature: never a jump
+  MixGuard guard;
+  guard.max_obs_jump = Eigen::VectorXf::Constant(3, std::numeric_limits<float>::infinity());
+  guard.max_obs_jump[1] = 0.5f;
+  TransitionBatch out;
+  Eigen::VectorXf eps;
+  int unmixed = 0;
+  common::Rng mix_rng(8);
+  mix(t, t1, 1.0f, mix_rng, out, &eps, guard, &unmixed);
+  EXPECT_EQ(unmixed, 2);
+  EXPECT_EQ(eps[1], 1.0f);
+  EXPECT_EQ(eps[2], 1.0f);
+  EXPECT_TRUE(out.obs.row(1) == t.obs.row(1));
+  EXPECT_TRUE(out.next_obs.row(2) == t.next_obs.row(2));
+  for (int row : {0, 3}) {
+    EXPECT_LT(eps[row], 1.0f) << "row " << row << " has no jump and must be mixed";
+    EXPECT_NEAR(out.obs(row, 0), eps[row] * t.obs(row, 0) + (1 - eps[row]) * 100.0f, 1e-3f);
+  }
+  // A guard of the wrong width is a programming error.
+  guard.max_obs_jump.resize(2);
+  EXPECT_DEATH(mix(t, t1, 1.0f, mix_rng, out, &eps, guard), "max_obs_jump");
 }
 
 TEST(Mixup, RewardGapIsValidated) {
@@ -195,6 +234,11 @@ TEST(Mixup, RewardGapIsValidated) {
   config.max_reward_gap = -0.1f;
   EXPECT_THROW(config.validate(), common::ConfigError);
   config.max_reward_gap = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(config.validate(), common::ConfigError);
+  config.max_reward_gap.reset();
+  config.max_slot_jump = 0.25f;
+  EXPECT_NO_THROW(config.validate());
+  config.max_slot_jump = 0.0f;
   EXPECT_THROW(config.validate(), common::ConfigError);
 }
 

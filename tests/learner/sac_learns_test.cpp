@@ -80,7 +80,9 @@ TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
 
 TEST(TrainerConfigFile, MixupRewardGapIsOptionalAndChecked) {
   // The shipped configs: absent in the reference recipe, 0.5 in its experiment.
-  EXPECT_FALSE(load_trainer_config("deploy/configs/train_10.yaml").mixup.max_reward_gap);
+  const TrainerConfig reference = load_trainer_config("deploy/configs/train_10.yaml");
+  EXPECT_FALSE(reference.mixup.max_reward_gap);
+  EXPECT_FALSE(reference.mixup.max_slot_jump);
   const TrainerConfig gap = load_trainer_config(
       "deploy/configs/experiments/finetune_10_stage2_tolerance_3e-6_reward_gap.yaml");
   ASSERT_TRUE(gap.mixup.max_reward_gap);

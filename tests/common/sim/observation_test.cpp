@@ -151,6 +151,35 @@ TEST(ObservationTest, KeepsOnlyKNearestAndSkipsSelf) {
   }
 }
 
+TEST(ObservationTest, SlotJumpLimitsTellAChangeOfOccupantFromMotion) {
+  Scene scene;
+  const std::vector<float> limits = slot_jump_limits(scene.spec, 0.25F);
+  ASSERT_EQ(limits.size(), scene.out.size());
+  int limited = 0;
+  for (float l : limits) limited += std::isfinite(l) ? 1 : 0;
+  EXPECT_EQ(limited, 3 * (scene.spec.max_neighbours + scene.spec.max_obstacles));
+  const AgentKinematics self{};  // at the origin, heading along x
+  auto observe = [&](std::vector<NeighbourState> agents) {
+    scene.agents = std::move(agents);
+    scene.build(self, {0.5, 0.0});
+    return scene.out;
+  };
+  auto same_objects = [&](const std::vector<float>& a, const std::vector<float>& b) {
+    for (std::size_t j = 0; j < a.size(); ++j) {
+      if (std::abs(a[j] - b[j]) > limits[j]) return false;
+    }
+    return true;
+  };
+  scene.obstacles = {Obstacle{0.0, 0.3, 0.11}};
+  const auto before = observe({agent_at(0.20, 0.0), agent_at(0.0, -0.21)});
+  // Both neighbours move 1 cm and turn their velocity: the same objects.
+  EXPECT_TRUE(same_objects(before, observe({agent_at(0.21, 0.0, 0.14, 0.0), agent_at(0.0, -0.22, 0.0, 0.14)})));
+  // The nearer one moves 2 cm away: slot 0 now holds the other neighbour.
+  EXPECT_FALSE(same_objects(before, observe({agent_at(0.22, 0.0), agent_at(0.0, -0.21)})));
+  // A third neighbour enters the range: a presence flag changes.
+  EXPECT_FALSE(same_objects(before, observe({agent_at(0.20, 0.0), agent_at(0.0, -0.21), agent_at(-0.39, 0.0)})));
+}
+
 TEST(ObservationTest, EveryFieldChangesTheHash) {
   const ObservationSpec base = make_observation_spec(ScenarioConfig{});
   const std::vector<std::function<void(ObservationSpec&)>> changes = {
