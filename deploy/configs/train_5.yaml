@@ -29,7 +29,9 @@ mixup:
   enabled: true
   initial_beta: 1.0
   adapt_beta: true
-  # max_reward_gap: 0.5        # not in the paper, off when absent: pairs whose rewards differ by more are not mixed
+  # Not in the paper, off when absent (docs/RESULTS.md section 10):
+  # max_slot_jump: 0.25        # mix only pairs whose neighbour/obstacle slots hold the same objects (MACT's stage-2 recipe)
+  # max_reward_gap: 0.5        # pairs whose rewards differ by more are not mixed (did not help)
 energy_model:
   # The discriminator's f(s,a) -> (s', r, d); the library default is the
   # reference's 256 x 256. 128 x 128 makes MACT 1.2x faster per env step and,
