@@ -318,7 +318,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
                    steps_per_second, updates_per_second, m.buffer.size(), m.last_stats.mean_q,
                    m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
       if (m.mixed_rows > 0 && (config_.mixup.max_reward_gap || config_.mixup.max_slot_jump)) {
-        spdlog::info("          mixup guard: {:.2f}% of samples not mixed",
+        spdlog::info("          mixup guard rejected {:.2f}% of the samples (left unmixed)",
                      100.0 * static_cast<double>(m.unmixed_rows) / static_cast<double>(m.mixed_rows));
       }
     }
