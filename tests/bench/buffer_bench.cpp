@@ -104,32 +104,20 @@ void BM_SamplePairs(benchmark::State& state) {
 }
 BENCHMARK(BM_SamplePairs)->Arg(100'000)->Arg(1'000'000);
 
+// Arg 1 = 1: with a mixup guard that checks every observation feature of both
+// steps (the slot guard checks 3 (K + M) of them) and the reward gap: the
+// guard's cost.
 void BM_SamplePairsAndMix(benchmark::State& state) {
   const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
   common::Rng rng(3);
   TransitionBatch t;
   TransitionBatch t1;
   TransitionBatch mixed;
-  for (auto _ : state) {
-    buffer.sample_pairs(kBatch, rng, t, t1);
-    mix(t, t1, 0.5f, rng, mixed);
-    benchmark::DoNotOptimize(mixed.obs.data());
-  }
-  report(state, buffer);
-}
-BENCHMARK(BM_SamplePairsAndMix)->Arg(1'000'000);
-
-// The same with a mixup guard that checks every observation feature of both
-// steps (the slot guard checks 3 (K + M) of them): the guard's cost.
-void BM_SamplePairsAndMixGuarded(benchmark::State& state) {
-  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
-  common::Rng rng(3);
-  TransitionBatch t;
-  TransitionBatch t1;
-  TransitionBatch mixed;
   MixGuard guard;
-  guard.max_reward_gap = 0.5f;
-  guard.max_obs_jump = Eigen::VectorXf::Constant(kObsDim, 0.25f);
+  if (state.range(1) != 0) {
+    guard.max_reward_gap = 0.5f;
+    guard.max_obs_jump = Eigen::VectorXf::Constant(kObsDim, 0.25f);
+  }
   int unmixed = 0;
   for (auto _ : state) {
     buffer.sample_pairs(kBatch, rng, t, t1);
@@ -138,7 +126,7 @@ void BM_SamplePairsAndMixGuarded(benchmark::State& state) {
   }
   report(state, buffer);
 }
-BENCHMARK(BM_SamplePairsAndMixGuarded)->Arg(1'000'000);
+BENCHMARK(BM_SamplePairsAndMix)->Args({1'000'000, 0})->Args({1'000'000, 1});
 
 void BM_Sample(benchmark::State& state) {
   const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
