@@ -86,27 +86,15 @@ TrainerConfig load_trainer_config(const std::string& path) {
   sac.read("tau", config.sac.tau);
   sac.read("batch_size", config.sac.batch_size);
   sac.read("initial_alpha", config.sac.initial_alpha);
-  if (sac.has("target_entropy")) {
-    float target = 0;
-    sac.read("target_entropy", target);
-    config.sac.target_entropy = target;
-  }
+  sac.read("target_entropy", config.sac.target_entropy);
   sac.finish();
 
   common::FieldReader mixup = reader.child("mixup");
   mixup.read("enabled", config.mixup.enabled);
   mixup.read("initial_beta", config.mixup.initial_beta);
   mixup.read("adapt_beta", config.mixup.adapt_beta);
-  if (mixup.has("max_reward_gap")) {
-    float gap = 0;
-    mixup.read("max_reward_gap", gap);
-    config.mixup.max_reward_gap = gap;
-  }
-  if (mixup.has("max_slot_jump")) {
-    float jump = 0;
-    mixup.read("max_slot_jump", jump);
-    config.mixup.max_slot_jump = jump;
-  }
+  mixup.read("max_reward_gap", config.mixup.max_reward_gap);
+  mixup.read("max_slot_jump", config.mixup.max_slot_jump);
   mixup.finish();
 
   common::FieldReader energy = reader.child("energy_model");

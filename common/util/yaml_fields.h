@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -32,6 +33,19 @@ class FieldReader {
       throw ConfigError(context_ + "." + key + " = '" + scalar_text(key) +
                         "': cannot be read as the expected type");
     }
+  }
+
+  /// An optional field: set (to the parsed value) only when the key is
+  /// present, otherwise left as it is.
+  template <typename T>
+  void read(const std::string& key, std::optional<T>& value) {
+    if (!has(key)) {
+      used_.insert(key);
+      return;
+    }
+    T parsed{};
+    read(key, parsed);
+    value = parsed;
   }
 
   /// True when the key is present.

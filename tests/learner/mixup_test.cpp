@@ -148,6 +148,20 @@ TEST(Mixup, ConfigIsValidated) {
   EXPECT_THROW(config.validate(), common::ConfigError);
   config.initial_beta = std::nanf("");
   EXPECT_THROW(config.validate(), common::ConfigError);
+  config.initial_beta = 1.0f;
+  EXPECT_EQ(config.reward_gap_limit(), std::numeric_limits<float>::infinity());
+  config.max_reward_gap = 0.5f;
+  EXPECT_NO_THROW(config.validate());
+  EXPECT_EQ(config.reward_gap_limit(), 0.5f);
+  config.max_reward_gap = -0.1f;
+  EXPECT_THROW(config.validate(), common::ConfigError);
+  config.max_reward_gap = std::numeric_limits<float>::infinity();
+  EXPECT_THROW(config.validate(), common::ConfigError);
+  config.max_reward_gap.reset();
+  config.max_slot_jump = 0.25f;
+  EXPECT_NO_THROW(config.validate());
+  config.max_slot_jump = 0.0f;
+  EXPECT_THROW(config.validate(), common::ConfigError);
 }
 
 TEST(Mixup, PairsAcrossARewardJumpAreNotMixed) {
@@ -223,23 +237,6 @@ TEST(Mixup, PairsWhoseObservationJumpsAreNotMixed) {
   // A guard of the wrong width is a programming error.
   guard.max_obs_jump.resize(2);
   EXPECT_DEATH(mix(t, t1, 1.0f, mix_rng, out, &eps, guard), "max_obs_jump");
-}
-
-TEST(Mixup, RewardGapIsValidated) {
-  MixupConfig config;
-  EXPECT_EQ(config.reward_gap_limit(), std::numeric_limits<float>::infinity());
-  config.max_reward_gap = 0.5f;
-  EXPECT_NO_THROW(config.validate());
-  EXPECT_EQ(config.reward_gap_limit(), 0.5f);
-  config.max_reward_gap = -0.1f;
-  EXPECT_THROW(config.validate(), common::ConfigError);
-  config.max_reward_gap = std::numeric_limits<float>::infinity();
-  EXPECT_THROW(config.validate(), common::ConfigError);
-  config.max_reward_gap.reset();
-  config.max_slot_jump = 0.25f;
-  EXPECT_NO_THROW(config.validate());
-  config.max_slot_jump = 0.0f;
-  EXPECT_THROW(config.validate(), common::ConfigError);
 }
 
 TEST(Mixup, SeededMixIsReproducible) {
