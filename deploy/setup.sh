@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake git pkg-config
   libeigen3-dev libbox2d-dev
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  cyclonedds-dev cyclonedds-tools libddsc0debian libcycloneddsidl0
   libyaml-cpp-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox iproute2 util-linux
