@@ -7,10 +7,11 @@ target_link_libraries(mact_simulate PRIVATE mact::sim CLI11::CLI11 mact_warnings
 add_library(mact_actor
   evaluation.cpp
   evaluation_report.cpp
+  rollout.cpp
 )
 add_library(mact::actor ALIAS mact_actor)
 target_include_directories(mact_actor PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mact_actor PUBLIC mact::sim mact::nn PRIVATE mact_warnings)
+target_link_libraries(mact_actor PUBLIC mact::sim mact::nn mact::replay PRIVATE mact_warnings)
 
 # mact_evaluate: APF / ORCA / go-to-goal / learned policies through the
 # evaluation protocol; comparison tables and trajectory plots.

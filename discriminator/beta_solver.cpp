@@ -44,7 +44,7 @@ float BetaSolver::update(float measured_energy) {
   return beta_;
 }
 
-float estimate_energy(EnergyModel& model, const TransitionBatch& t, const TransitionBatch& t1,
+float estimate_energy(EnergyModel& model, const common::TransitionBatch& t, const common::TransitionBatch& t1,
                       float beta, common::Rng& rng) {
   return model.estimate_energy(t, t1, beta, rng);
 }

@@ -76,7 +76,7 @@ class BetaSolver {
 /// E[energy] under eps ~ Beta(beta, beta) for the consecutive pairs (t, t1)
 /// (rows k of t and t1 are T_t and T_{t+1}, e.g. from sample_pairs()), via
 /// the discriminator. beta > 0.
-float estimate_energy(EnergyModel& model, const TransitionBatch& t, const TransitionBatch& t1,
+float estimate_energy(EnergyModel& model, const common::TransitionBatch& t, const common::TransitionBatch& t1,
                       float beta, common::Rng& rng);
 
 }  // namespace mact::discriminator

@@ -4,7 +4,7 @@
 
 #include "common/check.h"
 #include "common/util/config_error.h"
-#include "learner/mixup.h"
+#include "common/replay/mixup.h"
 
 namespace mact::discriminator {
 
@@ -46,7 +46,7 @@ EnergyModel::EnergyModel(const EnergyModelConfig& config, int obs_dim, int act_d
   target_m2_ = Eigen::VectorXd::Zero(output_dim_);
 }
 
-void EnergyModel::check_batch(const TransitionBatch& batch, const char* what) const {
+void EnergyModel::check_batch(const common::TransitionBatch& batch, const char* what) const {
   MACT_CHECK(batch.size() > 0 && batch.obs.cols() == obs_dim_ &&
              batch.action.cols() == act_dim_ && batch.next_obs.cols() == obs_dim_ &&
              batch.action.rows() == batch.obs.rows() && batch.next_obs.rows() == batch.obs.rows() &&
@@ -77,7 +77,7 @@ void EnergyModel::update_target_stats() {
   target_count_ += targets_.rows();
 }
 
-void EnergyModel::build_targets(const TransitionBatch& real) {
+void EnergyModel::build_targets(const common::TransitionBatch& real) {
   const int n = real.size();
   targets_.resize(n, output_dim_);
   targets_.leftCols(obs_dim_) = real.next_obs;
@@ -91,7 +91,7 @@ void EnergyModel::build_targets(const TransitionBatch& real) {
   }
 }
 
-float EnergyModel::train_step(const TransitionBatch& real) {
+float EnergyModel::train_step(const common::TransitionBatch& real) {
   check_batch(real, "EnergyModel::train_step");
   build_targets(real);
   network_.forward(real.obs, real.action, workspace_);
@@ -115,7 +115,7 @@ const RowMatrix& EnergyModel::predict(common::ConstRowMatrixRef obs,
   return workspace_.output();
 }
 
-void EnergyModel::energy(const TransitionBatch& t, const TransitionBatch& t1,
+void EnergyModel::energy(const common::TransitionBatch& t, const common::TransitionBatch& t1,
                          const Eigen::VectorXf& eps, Eigen::VectorXf& out) {
   check_batch(t, "EnergyModel::energy (t)");
   check_batch(t1, "EnergyModel::energy (t1)");
@@ -126,7 +126,7 @@ void EnergyModel::energy(const TransitionBatch& t, const TransitionBatch& t1,
   mixed_obs_.resize(n, obs_dim_);
   mixed_action_.resize(n, act_dim_);
   for (int k = 0; k < n; ++k) {
-    // The same expression as learner::mix(), so x' is bit-identical to the
+    // The same expression as common::mix(), so x' is bit-identical to the
     // mixed batch SAC trains on.
     const float e = eps[k];
     const float rest = 1.0f - e;
@@ -145,15 +145,15 @@ void EnergyModel::energy(const TransitionBatch& t, const TransitionBatch& t1,
   }
 }
 
-float EnergyModel::mean_energy(const TransitionBatch& t, const TransitionBatch& t1,
+float EnergyModel::mean_energy(const common::TransitionBatch& t, const common::TransitionBatch& t1,
                                const Eigen::VectorXf& eps) {
   energy(t, t1, eps, energy_);
   return energy_.mean();
 }
 
-float EnergyModel::estimate_energy(const TransitionBatch& t, const TransitionBatch& t1,
+float EnergyModel::estimate_energy(const common::TransitionBatch& t, const common::TransitionBatch& t1,
                                    float beta, common::Rng& rng) {
-  learner::SymmetricBetaSampler sample_eps(beta);
+  common::SymmetricBetaSampler sample_eps(beta);
   eps_.resize(t.size());
   for (Eigen::Index k = 0; k < eps_.size(); ++k) eps_[k] = sample_eps(rng);
   return mean_energy(t, t1, eps_);

@@ -31,12 +31,12 @@
 #include "common/nn/mlp.h"
 #include "common/nn/optimizer.h"
 #include "common/util/rng.h"
-#include "learner/transition_batch.h"
+#include "common/replay/transition_batch.h"
 
 namespace mact::discriminator {
 
 using common::RowMatrix;
-using learner::TransitionBatch;
+using common::TransitionBatch;
 
 /// Definition of an EnergyModel; validate() throws common::ConfigError naming
 /// the field.
@@ -70,11 +70,11 @@ class EnergyModel {
   /// One Adam step on the MSE between f(s, a) and (s', r[, d]) over `real`
   /// (mean over rows and output dims, in target units). Returns the loss
   /// before the step. real must have the model's dims and >= 1 row.
-  float train_step(const TransitionBatch& real);
+  float train_step(const common::TransitionBatch& real);
 
   /// config.train_steps_per_call steps, each on a fresh batch filled by
   /// sample_real(config.batch_size, batch), e.g.
-  ///   model.train([&](int n, TransitionBatch& b) { buffer.sample(n, rng, b); });
+  ///   model.train([&](int n, common::TransitionBatch& b) { buffer.sample(n, rng, b); });
   /// Returns the mean pre-step loss.
   template <typename SampleReal>
   float train(SampleReal&& sample_real) {
@@ -94,14 +94,14 @@ class EnergyModel {
   /// Per-row energy of the mix of t (row k) and t1 (row k) with weight
   /// eps[k] in [0, 1] on t, into out (rows). The mixed input is formed here as
   /// eps * x_t + (1 - eps) * x_{t+1}, the same floats mix() produces.
-  void energy(const TransitionBatch& t, const TransitionBatch& t1, const Eigen::VectorXf& eps,
+  void energy(const common::TransitionBatch& t, const common::TransitionBatch& t1, const Eigen::VectorXf& eps,
               Eigen::VectorXf& out);
   /// Batch mean of energy().
-  float mean_energy(const TransitionBatch& t, const TransitionBatch& t1,
+  float mean_energy(const common::TransitionBatch& t, const common::TransitionBatch& t1,
                     const Eigen::VectorXf& eps);
   /// E[energy] for eps ~ Beta(beta, beta) drawn per row (beta > 0), the
   /// quantity BetaSolver constrains to <= M.
-  float estimate_energy(const TransitionBatch& t, const TransitionBatch& t1, float beta,
+  float estimate_energy(const common::TransitionBatch& t, const common::TransitionBatch& t1, float beta,
                         common::Rng& rng);
 
   /// Running target statistics (normalize_targets); size output_dim.
@@ -113,8 +113,8 @@ class EnergyModel {
   common::AdamState& optimizer_state() { return adam_state_; }
 
  private:
-  void check_batch(const TransitionBatch& batch, const char* what) const;
-  void build_targets(const TransitionBatch& real);
+  void check_batch(const common::TransitionBatch& batch, const char* what) const;
+  void build_targets(const common::TransitionBatch& real);
   void update_target_stats();
 
   EnergyModelConfig config_;
@@ -141,7 +141,7 @@ class EnergyModel {
   RowMatrix mixed_action_;
   Eigen::VectorXf energy_;
   Eigen::VectorXf eps_;
-  TransitionBatch train_batch_;
+  common::TransitionBatch train_batch_;
 };
 
 }  // namespace mact::discriminator

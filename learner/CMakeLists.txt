@@ -3,13 +3,12 @@
 add_library(mact_learner
   # SAC update
   sac.cpp
-  # continuous-transition buffer + mixup
-  continuous_buffer.cpp
-  mixup.cpp
+  # the learner step: ingest chunks, update, versioned policy
+  learner_core.cpp
 )
 add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn PRIVATE mact_warnings)
+target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim PRIVATE mact_warnings)
 
 # In-process trainer: simulator + learner + discriminator in one process.
 add_library(mact_local_trainer

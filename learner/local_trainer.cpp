@@ -9,26 +9,19 @@
 #include <random>
 
 #include "actor/evaluation.h"
+#include "actor/rollout.h"
 #include "common/check.h"
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena_batch.h"
 #include "common/sim/observation.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
-#include "learner/continuous_buffer.h"
+#include "common/replay/continuous_buffer.h"
+#include "learner/learner_core.h"
 #include "learner/training_run.h"
+#include "discriminator/discriminator_core.h"
 
 namespace mact::learner {
-
-const char* to_string(Algorithm algorithm) {
-  return algorithm == Algorithm::kSac ? "sac" : "mact";
-}
-
-Algorithm parse_algorithm(const std::string& text, const std::string& field) {
-  if (text == "sac") return Algorithm::kSac;
-  if (text == "mact") return Algorithm::kMact;
-  throw common::ConfigError(field + " = '" + text + "': must be sac or mact");
-}
 
 void TrainerConfig::validate() const {
   const std::string c = "trainer";
@@ -119,33 +112,19 @@ TrainerConfig load_trainer_config(const std::string& path) {
 struct LocalTrainer::Impl {
   explicit Impl(const TrainerConfig& c)
       : config(c),
-        arenas(training_scenario(c), c.num_arenas, common::derive_seed(c.seed, 1)),
-        obs_dim(arenas.obs_dim()),
-        sac(obs_dim, common::Arena::kActionDim, with_hash(c.sac, arenas.arena(0).obs_spec().hash()),
-            common::derive_seed(c.seed, 2)),
-        buffer(buffer_config(c, obs_dim)),
+        rollout(training_scenario(c), rollout_config(c)),
+        obs_dim(rollout.obs_dim()),
+        learner(learner_config(c), rollout.obs_spec(), obs_dim, common::Arena::kActionDim,
+                common::derive_seed(c.seed, 2)),
         energy_rng(common::derive_seed(c.seed, 3)),
-        energy_model(c.energy, obs_dim, common::Arena::kActionDim, energy_rng),
-        beta_solver(solver_config(c)),
-        rng(common::derive_seed(c.seed, 4)),
-        mix_guard(make_mix_guard(c.mixup, arenas.arena(0).obs_spec())) {
-    beta = c.algorithm == Algorithm::kMact ? c.mixup.mix_beta(c.mixup.initial_beta) : 0.0f;
+        discriminator(c.energy, solver_config(c), obs_dim, common::Arena::kActionDim, c.sac.batch_size,
+                      energy_rng),
+        rng(common::derive_seed(c.seed, 4)) {
     if (!c.init_checkpoint.empty()) {
-      sac.load_checkpoint(c.init_checkpoint);
+      learner.sac().load_checkpoint(c.init_checkpoint);
       spdlog::info("starting from {}: {} earlier updates, alpha {:.4f}", c.init_checkpoint,
-                   sac.update_count(), sac.alpha());
+                   learner.sac().update_count(), learner.sac().alpha());
     }
-  }
-
-  static MixGuard make_mix_guard(const MixupConfig& mixup, const common::ObservationSpec& spec) {
-    MixGuard guard;
-    guard.max_reward_gap = mixup.reward_gap_limit();
-    if (mixup.max_slot_jump) {
-      const std::vector<float> limits = common::slot_jump_limits(spec, *mixup.max_slot_jump);
-      guard.max_obs_jump = Eigen::Map<const Eigen::VectorXf>(limits.data(),
-                                                             static_cast<Eigen::Index>(limits.size()));
-    }
-    return guard;
   }
 
   // mixup.initial_beta is the one source of the starting beta.
@@ -154,65 +133,45 @@ struct LocalTrainer::Impl {
     solver.initial_beta = std::max(c.mixup.initial_beta, solver.beta_min);
     return solver;
   }
-
   static common::ScenarioConfig training_scenario(const TrainerConfig& c) {
     common::ScenarioConfig scenario = c.scenario;
     scenario.episode.arrival_mode = c.train_arrival_mode;
     return scenario;
   }
-  static SacConfig with_hash(SacConfig sac_config, std::uint64_t hash) {
-    sac_config.obs_spec_hash = hash;
-    return sac_config;
+  // One-step chunks: every step reaches the buffer before the next update, as
+  // in a single loop.
+  static actor::RolloutConfig rollout_config(const TrainerConfig& c) {
+    actor::RolloutConfig r;
+    r.num_arenas = c.num_arenas;
+    r.chunk_length = 1;
+    r.seed = c.seed;
+    return r;
   }
-  static ContinuousBufferConfig buffer_config(const TrainerConfig& c, int dim) {
-    ContinuousBufferConfig b;
-    b.capacity = c.buffer_capacity;
-    b.obs_dim = dim;
-    b.act_dim = common::Arena::kActionDim;
-    return b;
+  static LearnerCoreConfig learner_config(const TrainerConfig& c) {
+    LearnerCoreConfig l;
+    l.algorithm = c.algorithm;
+    l.buffer.capacity = c.buffer_capacity;
+    l.sac = c.sac;
+    l.mixup = c.mixup;
+    return l;
   }
-
-  bool use_mixup() const { return config.algorithm == Algorithm::kMact && config.mixup.enabled; }
 
   void train_step() {
-    const int batch = config.sac.batch_size;
-    if (use_mixup() && beta > 0.0f) {
-      buffer.sample_with_successor(batch, rng, batch_t, batch_t1);
-      int unmixed = 0;
-      mix(batch_t, batch_t1, beta, rng, mixed, nullptr, mix_guard, &unmixed);
-      unmixed_rows += unmixed;
-      mixed_rows += batch;
-      last_stats = sac.update(mixed);
-    } else {
-      buffer.sample(batch, rng, batch_t);
-      last_stats = sac.update(batch_t);
-    }
+    learner.update(rng);
     ++updates;
-    if (use_mixup() && config.mixup.adapt_beta && updates % config.discriminator_every == 0) {
-      buffer.sample_pairs(batch, rng, disc_t, disc_t1);
-      energy_model.train_step(disc_t);
-      last_energy = energy_model.estimate_energy(disc_t, disc_t1, beta_solver.beta(), rng);
-      beta = beta_solver.update(last_energy);
+    if (learner.adapts_beta() && updates % config.discriminator_every == 0) {
+      learner.set_beta(discriminator.step(learner.buffer(), rng));
     }
   }
 
   TrainerConfig config;
-  common::ArenaBatch arenas;
+  actor::Rollout rollout;
   int obs_dim;
-  Sac sac;
-  ContinuousTransitionBuffer buffer;
+  LearnerCore learner;
   common::Rng energy_rng;
-  discriminator::EnergyModel energy_model;
-  discriminator::BetaSolver beta_solver;
+  discriminator::DiscriminatorCore discriminator;
   common::Rng rng;
-  MixGuard mix_guard;
-  std::int64_t mixed_rows = 0;    // samples drawn for mixup
-  std::int64_t unmixed_rows = 0;  // of those, rejected by mix_guard
-  float beta = 0.0f;
-  float last_energy = 0.0f;
   std::int64_t updates = 0;
-  SacStats last_stats;
-  TransitionBatch batch_t, batch_t1, mixed, disc_t, disc_t1;
 };
 
 LocalTrainer::LocalTrainer(const TrainerConfig& config) : config_(config) {
@@ -222,22 +181,16 @@ LocalTrainer::LocalTrainer(const TrainerConfig& config) : config_(config) {
 
 LocalTrainer::~LocalTrainer() = default;
 
-const Sac& LocalTrainer::sac() const { return impl_->sac; }
+const Sac& LocalTrainer::sac() const { return impl_->learner.sac(); }
 
 void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;
-  const int num_arenas = m.arenas.num_arenas();
+  actor::Rollout& rollout = m.rollout;
+  LearnerCore& learner = m.learner;
+  const int num_arenas = rollout.num_arenas();
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, num_arenas,
                   config_.progress_seconds);
-  const int n = m.arenas.arena(0).num_agents();
-  const int total = m.arenas.total_agents();
-  const int obs_dim = m.obs_dim;
-  common::GaussianMeanPolicy eval_policy(m.sac.policy(), to_string(config_.algorithm));
-
-  common::RowMatrix obs(total, obs_dim);
-  common::RowMatrix actions(total, common::Arena::kActionDim);
-  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
-  common::PolicyWorkspace policy_ws;
+  common::GaussianMeanPolicy eval_policy(learner.sac().policy(), to_string(config_.algorithm));
 
   std::int64_t env_steps = 0;
   std::int64_t next_eval = 0;
@@ -245,52 +198,34 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
 
   auto evaluate_now = [&] {
     CurvePoint p = run.evaluate(config_.scenario, eval_policy, env_steps, m.updates);
-    p.beta = config_.algorithm == Algorithm::kMact ? m.beta : 0.0;
-    p.energy = m.last_energy;
-    p.alpha = m.sac.alpha();
+    p.beta = config_.algorithm == Algorithm::kMact ? learner.beta() : 0.0;
+    p.energy = m.discriminator.last_energy();
+    p.alpha = learner.sac().alpha();
     run.record(p, fmt::format("beta {:.3f}", p.beta), on_point);
   };
 
   spdlog::info("training {} on {} agents x {} arenas, obs dim {}, budget {} env steps, seed {}",
-               to_string(config_.algorithm), n, num_arenas, obs_dim, config_.env_steps, config_.seed);
+               to_string(config_.algorithm), rollout.agents_per_arena(), num_arenas, m.obs_dim,
+               config_.env_steps, config_.seed);
 
   while (env_steps < config_.env_steps && !stop_requested_.load()) {
     if (env_steps >= next_eval) {
       evaluate_now();
       next_eval += config_.eval_every;
     }
-    std::copy_n(m.arenas.observations(), obs.size(), obs.data());
     if (env_steps < config_.warmup_env_steps) {
-      for (int r = 0; r < actions.rows(); ++r)
-        for (int c = 0; c < actions.cols(); ++c) actions(r, c) = uniform(m.rng);
+      rollout.act_random(m.rng);
     } else {
-      m.sac.policy().act_sample(obs, m.rng, actions, policy_ws);
+      rollout.act_sample(learner.sac().policy(), m.rng);
     }
-    m.arenas.step(actions.data());
-    const float* next_obs = m.arenas.observations();
-    for (int k = 0; k < num_arenas; ++k) {
-      common::Arena& arena = m.arenas.arena(k);
-      const common::StepResult& step = arena.last_step();
-      const int offset = m.arenas.agent_offset(k);
-      const bool arena_done = arena.done();
-      const auto t = static_cast<std::uint32_t>(arena.step_count() - 1);
-      for (int i = 0; i < n; ++i) {
-        const auto u = static_cast<std::size_t>(i);
-        if (!step.active_before[u]) continue;
-        const int row = offset + i;
-        const bool terminal = step.terminal[u] != 0;
-        const bool episode_end = terminal || step.truncated[u] != 0 || arena_done;
-        constexpr int kAct = common::Arena::kActionDim;
-        m.buffer.add_step(0, static_cast<std::uint32_t>(row), run.episode_id(k), t,
-                          {obs.data() + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
-                          {actions.data() + static_cast<std::ptrdiff_t>(row) * kAct, kAct}, step.reward[u], terminal,
-                          {next_obs + static_cast<std::ptrdiff_t>(row) * obs_dim, static_cast<std::size_t>(obs_dim)},
-                          episode_end);
-      }
+    rollout.step(learner.policy_version());
+    for (const common::TransitionChunk& chunk : rollout.ready_chunks()) learner.ingest(chunk);
+    for (const actor::EpisodeResult& episode : rollout.finished_episodes()) {
+      run.add_training_episode(episode.metrics.success);
     }
+    rollout.clear_ready();
     env_steps += num_arenas;
-    run.reset_finished(m.arenas);
-    if (m.buffer.size() >= config_.learning_starts) {
+    if (learner.buffer().size() >= config_.learning_starts) {
       update_credit += config_.updates_per_env_step * num_arenas;
       while (update_credit >= 1.0) {
         m.train_step();
@@ -300,20 +235,23 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     double steps_per_second = 0.0;
     double updates_per_second = 0.0;
     if (run.progress_due(env_steps, m.updates, steps_per_second, updates_per_second)) {
+      const SacStats& stats = learner.last_stats();
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  "
                    "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.2e}",
                    env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
-                   steps_per_second, updates_per_second, m.buffer.size(), m.last_stats.mean_q,
-                   m.sac.alpha(), m.last_stats.entropy, m.beta, m.last_energy);
-      if (m.mixed_rows > 0 && (config_.mixup.max_reward_gap || config_.mixup.max_slot_jump)) {
+                   steps_per_second, updates_per_second, learner.buffer().size(), stats.mean_q,
+                   learner.sac().alpha(), stats.entropy, learner.beta(), m.discriminator.last_energy());
+      const LearnerCounters& counters = learner.counters();
+      if (counters.mixed_rows > 0 && (config_.mixup.max_reward_gap || config_.mixup.max_slot_jump)) {
         spdlog::info("          mixup guard rejected {:.2f}% of the samples (left unmixed)",
-                     100.0 * static_cast<double>(m.unmixed_rows) / static_cast<double>(m.mixed_rows));
+                     100.0 * static_cast<double>(counters.unmixed_rows) /
+                         static_cast<double>(counters.mixed_rows));
       }
     }
   }
   evaluate_now();
-  m.sac.policy().save(config_.output_dir + "/policy.bin");
-  m.sac.save_checkpoint(config_.output_dir + "/checkpoint.bin");
+  learner.sac().policy().save(config_.output_dir + "/policy.bin");
+  learner.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
   spdlog::info("done: {} env steps, {} updates, {:.0f} s; wrote {}/curve.csv, policy.bin, checkpoint.bin",
                env_steps, m.updates, run.seconds(), config_.output_dir);
 }

@@ -1,8 +1,9 @@
 #pragma once
-/// The in-process trainer: simulator (many arenas) + learner (continuous-
-/// transition buffer, SAC, mixup) + discriminator (energy model, beta solver)
-/// in one process, one thread. The distributed service splits exactly these
-/// parts into the actor, learner and discriminator processes.
+/// The in-process trainer: the three parts the service's processes run -
+/// actor::Rollout (arenas, exploration, chunks), LearnerCore (buffer, SAC,
+/// mixup) and discriminator::DiscriminatorCore (energy model, beta solver) -
+/// wired in one process, one thread, with one-step chunks handed straight to
+/// the learner.
 
 #include <atomic>
 #include <cstdint>
@@ -13,16 +14,12 @@
 #include "common/sim/scenario_config.h"
 #include "discriminator/beta_solver.h"
 #include "discriminator/energy_model.h"
+#include "learner/learner_core.h"
 #include "learner/learning_curve.h"
-#include "learner/mixup.h"
+#include "common/replay/mixup.h"
 #include "learner/sac.h"
 
 namespace mact::learner {
-
-enum class Algorithm { kSac, kMact };
-const char* to_string(Algorithm algorithm);
-/// "sac" / "mact"; throws ConfigError naming `field` otherwise.
-Algorithm parse_algorithm(const std::string& text, const std::string& field);
 
 struct TrainerConfig {
   /// sac: plain SAC with parameter sharing; mact: SAC + continuous transitions.
@@ -73,7 +70,7 @@ struct TrainerConfig {
   std::string init_checkpoint;
 
   SacConfig sac;
-  MixupConfig mixup;
+  common::MixupConfig mixup;
   discriminator::EnergyModelConfig energy;
   discriminator::BetaSolverConfig beta_solver;
 

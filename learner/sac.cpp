@@ -157,7 +157,7 @@ void Sac::sample_actions(const RowMatrix& head, RowMatrix& action, Eigen::Vector
                   .matrix();
 }
 
-SacStats Sac::update(const TransitionBatch& batch) {
+SacStats Sac::update(const common::TransitionBatch& batch) {
   const int b = batch.size();
   MACT_CHECK(b >= 1) << "empty batch";
   MACT_CHECK(batch.obs.cols() == obs_dim_ && batch.next_obs.cols() == obs_dim_ &&

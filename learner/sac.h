@@ -29,7 +29,7 @@
 #include "common/nn/mlp.h"
 #include "common/nn/optimizer.h"
 #include "common/util/rng.h"
-#include "learner/transition_batch.h"
+#include "common/replay/transition_batch.h"
 
 namespace mact::learner {
 
@@ -72,7 +72,7 @@ class Sac {
   /// batch: obs/next_obs batch x obs_dim, action batch x act_dim in [-1, 1],
   /// reward and terminal of size batch (batch >= 1; batch_size avoids
   /// allocation).
-  SacStats update(const TransitionBatch& batch);
+  SacStats update(const common::TransitionBatch& batch);
 
   /// The current actor (copy it, or publish its network().parameters()).
   const common::GaussianPolicy& policy() const { return actor_; }

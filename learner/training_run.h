@@ -37,6 +37,9 @@ class TrainingRun {
   void record(const CurvePoint& point, const std::string& extra,
               const std::function<void(const CurvePoint&)>& on_point);
 
+  /// Counts one finished training episode (for the curve's training success).
+  void add_training_episode(bool success) { episodes_.add(success); }
+
   /// Episode id of arena `arena`'s current episode: (arena << 32) + k, k >= 1.
   std::uint64_t episode_id(int arena) const;
   /// Counts every finished arena's episode and resets it: episode k of arena a

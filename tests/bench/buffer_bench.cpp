@@ -9,8 +9,8 @@
 #include <cstdint>
 #include <random>
 
-#include "learner/continuous_buffer.h"
-#include "learner/mixup.h"
+#include "common/replay/continuous_buffer.h"
+#include "common/replay/mixup.h"
 
 namespace mact::learner {
 namespace {
@@ -22,9 +22,9 @@ constexpr int kAgents = 10;
 constexpr int kEpisodeSteps = 200;
 constexpr int kChunkSteps = 50;
 
-TransitionChunk make_chunk(common::Rng& rng) {
+common::TransitionChunk make_chunk(common::Rng& rng) {
   std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
-  TransitionChunk chunk;
+  common::TransitionChunk chunk;
   chunk.obs_dim = kObsDim;
   chunk.act_dim = kActDim;
   chunk.obs.resize(kChunkSteps * kObsDim);
@@ -45,7 +45,7 @@ class Feeder {
  public:
   explicit Feeder(common::Rng& rng) : chunk_(make_chunk(rng)) {}
 
-  void feed(ContinuousTransitionBuffer& buffer, std::int64_t chunks) {
+  void feed(common::ContinuousTransitionBuffer& buffer, std::int64_t chunks) {
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto agent = static_cast<std::uint32_t>(count_ % kAgents);
       const std::int64_t round = count_ / kAgents;
@@ -62,20 +62,20 @@ class Feeder {
   }
 
  private:
-  TransitionChunk chunk_;
+  common::TransitionChunk chunk_;
   std::int64_t count_ = 0;
 };
 
-ContinuousTransitionBuffer& filled_buffer(std::int64_t capacity) {
-  static ContinuousTransitionBuffer* buffer = nullptr;
+common::ContinuousTransitionBuffer& filled_buffer(std::int64_t capacity) {
+  static common::ContinuousTransitionBuffer* buffer = nullptr;
   static std::int64_t built_capacity = 0;
   if (buffer == nullptr || built_capacity != capacity) {
     delete buffer;
-    ContinuousBufferConfig config;
+    common::ContinuousBufferConfig config;
     config.capacity = capacity;
     config.obs_dim = kObsDim;
     config.act_dim = kActDim;
-    buffer = new ContinuousTransitionBuffer(config);
+    buffer = new common::ContinuousTransitionBuffer(config);
     built_capacity = capacity;
     common::Rng rng(1);
     Feeder feeder(rng);
@@ -84,17 +84,17 @@ ContinuousTransitionBuffer& filled_buffer(std::int64_t capacity) {
   return *buffer;
 }
 
-void report(benchmark::State& state, const ContinuousTransitionBuffer& buffer) {
+void report(benchmark::State& state, const common::ContinuousTransitionBuffer& buffer) {
   state.SetItemsProcessed(state.iterations() * kBatch);
   state.counters["bytes_per_transition"] = buffer.bytes_per_transition();
   state.counters["MB_reserved"] = static_cast<double>(buffer.bytes_reserved()) / 1e6;
 }
 
 void BM_SamplePairs(benchmark::State& state) {
-  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  const common::ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
   common::Rng rng(2);
-  TransitionBatch t;
-  TransitionBatch t1;
+  common::TransitionBatch t;
+  common::TransitionBatch t1;
   for (auto _ : state) {
     buffer.sample_pairs(kBatch, rng, t, t1);
     benchmark::DoNotOptimize(t.obs.data());
@@ -108,12 +108,12 @@ BENCHMARK(BM_SamplePairs)->Arg(100'000)->Arg(1'000'000);
 // steps (the slot guard checks 3 (K + M) of them) and the reward gap: the
 // guard's cost.
 void BM_SamplePairsAndMix(benchmark::State& state) {
-  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  const common::ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
   common::Rng rng(3);
-  TransitionBatch t;
-  TransitionBatch t1;
-  TransitionBatch mixed;
-  MixGuard guard;
+  common::TransitionBatch t;
+  common::TransitionBatch t1;
+  common::TransitionBatch mixed;
+  common::MixGuard guard;
   if (state.range(1) != 0) {
     guard.max_reward_gap = 0.5f;
     guard.max_obs_jump = Eigen::VectorXf::Constant(kObsDim, 0.25f);
@@ -129,9 +129,9 @@ void BM_SamplePairsAndMix(benchmark::State& state) {
 BENCHMARK(BM_SamplePairsAndMix)->Args({1'000'000, 0})->Args({1'000'000, 1});
 
 void BM_Sample(benchmark::State& state) {
-  const ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
+  const common::ContinuousTransitionBuffer& buffer = filled_buffer(state.range(0));
   common::Rng rng(4);
-  TransitionBatch t;
+  common::TransitionBatch t;
   for (auto _ : state) {
     buffer.sample(kBatch, rng, t);
     benchmark::DoNotOptimize(t.obs.data());
@@ -141,11 +141,11 @@ void BM_Sample(benchmark::State& state) {
 BENCHMARK(BM_Sample)->Arg(1'000'000);
 
 void BM_AddChunk(benchmark::State& state) {
-  ContinuousBufferConfig config;
+  common::ContinuousBufferConfig config;
   config.capacity = 100'000;
   config.obs_dim = kObsDim;
   config.act_dim = kActDim;
-  ContinuousTransitionBuffer buffer(config);
+  common::ContinuousTransitionBuffer buffer(config);
   common::Rng rng(5);
   Feeder feeder(rng);
   feeder.feed(buffer, config.capacity / kChunkSteps);  // steady state: evicting

@@ -51,8 +51,8 @@ double measure_gemm_rate() {
   return best;
 }
 
-TransitionBatch random_batch(common::Rng& rng) {
-  TransitionBatch batch;
+common::TransitionBatch random_batch(common::Rng& rng) {
+  common::TransitionBatch batch;
   batch.resize(kBatch, kObsDim, kActDim);
   std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
   for (auto* m : {&batch.obs, &batch.next_obs, &batch.action}) {
@@ -70,7 +70,7 @@ void BM_SacUpdate(benchmark::State& state) {
   config.batch_size = kBatch;
   Sac sac(kObsDim, kActDim, config, 1);
   common::Rng rng(2);
-  const TransitionBatch batch = random_batch(rng);
+  const common::TransitionBatch batch = random_batch(rng);
   for (int i = 0; i < 5; ++i) sac.update(batch);
   for (auto _ : state) {
     const SacStats stats = sac.update(batch);

@@ -133,7 +133,7 @@ TEST(BetaSolver, MeetsTheConstraintWithARealEnergyModel) {
   EnergyModel model(model_config, 3, 2, rng);
   auto random_batch = [&](int n) {
     std::uniform_real_distribution<float> uniform(-3.0f, 3.0f);
-    TransitionBatch b;
+    common::TransitionBatch b;
     b.resize(n, 3, 2);
     for (int k = 0; k < n; ++k) {
       for (int j = 0; j < 3; ++j) b.obs(k, j) = uniform(rng);
@@ -144,8 +144,8 @@ TEST(BetaSolver, MeetsTheConstraintWithARealEnergyModel) {
     b.terminal.setZero();
     return b;
   };
-  const TransitionBatch t = random_batch(256);
-  const TransitionBatch t1 = random_batch(256);
+  const common::TransitionBatch t = random_batch(256);
+  const common::TransitionBatch t1 = random_batch(256);
   const float energy_at_one = estimate_energy(model, t, t1, 1.0f, rng);
   ASSERT_GT(energy_at_one, 1e-4f);
 

@@ -29,7 +29,7 @@ struct LinearSystem {
     u << 0.3f, -0.6f;
   }
 
-  void fill(int n, common::Rng& rng, TransitionBatch& batch) const {
+  void fill(int n, common::Rng& rng, common::TransitionBatch& batch) const {
     std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
     batch.resize(n, kObsDim, kActDim);
     for (int k = 0; k < n; ++k) {
@@ -46,9 +46,9 @@ struct LinearSystem {
   }
 };
 
-TransitionBatch random_batch(int n, common::Rng& rng, float scale = 1.0f) {
+common::TransitionBatch random_batch(int n, common::Rng& rng, float scale = 1.0f) {
   std::uniform_real_distribution<float> uniform(-scale, scale);
-  TransitionBatch batch;
+  common::TransitionBatch batch;
   batch.resize(n, kObsDim, kActDim);
   for (int k = 0; k < n; ++k) {
     for (int j = 0; j < kObsDim; ++j) {
@@ -70,7 +70,7 @@ EnergyModelConfig small_config(std::vector<int> hidden) {
   return config;
 }
 
-float held_out_mse(EnergyModel& model, const TransitionBatch& batch) {
+float held_out_mse(EnergyModel& model, const common::TransitionBatch& batch) {
   const RowMatrix& y = model.predict(batch.obs, batch.action);
   RowMatrix target(batch.size(), model.output_dim());
   target.leftCols(kObsDim) = batch.next_obs;
@@ -84,12 +84,12 @@ TEST(EnergyModel, MseTrainingFitsALinearSystem) {
   EnergyModel model(small_config({32, 32}), kObsDim, kActDim, rng);
   ASSERT_EQ(model.output_dim(), kObsDim + 2);
   const LinearSystem system;
-  TransitionBatch held_out;
+  common::TransitionBatch held_out;
   system.fill(512, rng, held_out);
   const float before = held_out_mse(model, held_out);
   float first_loss = 0.0f;
   float last_loss = 0.0f;
-  TransitionBatch batch;
+  common::TransitionBatch batch;
   for (int step = 0; step < 2000; ++step) {
     system.fill(64, rng, batch);
     const float loss = model.train_step(batch);
@@ -111,7 +111,7 @@ TEST(EnergyModel, TrainCallsTheSamplerPerStep) {
   EnergyModel model(config, kObsDim, kActDim, rng);
   const LinearSystem system;
   int calls = 0;
-  const float loss = model.train([&](int n, TransitionBatch& b) {
+  const float loss = model.train([&](int n, common::TransitionBatch& b) {
     EXPECT_EQ(n, 10);
     ++calls;
     system.fill(n, rng, b);
@@ -129,7 +129,7 @@ TEST(EnergyModel, NormalizedTargetsTrackScaleAndStillFit) {
   EnergyModel model(config, kObsDim, kActDim, rng);
   LinearSystem system;
   system.next_scale = 100.0f;
-  TransitionBatch batch;
+  common::TransitionBatch batch;
   float first_loss = 0.0f;
   float last_loss = 0.0f;
   for (int step = 0; step < 1500; ++step) {
@@ -151,8 +151,8 @@ TEST(EnergyModel, NormalizedTargetsTrackScaleAndStillFit) {
 TEST(EnergyModel, EnergyIsZeroForALinearModel) {
   common::Rng rng(4);
   EnergyModel model(small_config({}), kObsDim, kActDim, rng);  // f is affine
-  const TransitionBatch t = random_batch(256, rng, 3.0f);
-  const TransitionBatch t1 = random_batch(256, rng, 3.0f);
+  const common::TransitionBatch t = random_batch(256, rng, 3.0f);
+  const common::TransitionBatch t1 = random_batch(256, rng, 3.0f);
   std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
   Eigen::VectorXf eps(256);
   for (int k = 0; k < 256; ++k) eps[k] = uniform(rng);
@@ -166,8 +166,8 @@ TEST(EnergyModel, EnergyIsZeroForALinearModel) {
 TEST(EnergyModel, EnergyIsZeroAtTheEndpointsAndPositiveInside) {
   common::Rng rng(5);
   EnergyModel model(small_config({64, 64}), kObsDim, kActDim, rng);
-  const TransitionBatch t = random_batch(256, rng, 3.0f);
-  const TransitionBatch t1 = random_batch(256, rng, 3.0f);
+  const common::TransitionBatch t = random_batch(256, rng, 3.0f);
+  const common::TransitionBatch t1 = random_batch(256, rng, 3.0f);
   EXPECT_LT(model.mean_energy(t, t1, Eigen::VectorXf::Ones(256)), 1e-12f);
   EXPECT_LT(model.mean_energy(t, t1, Eigen::VectorXf::Zero(256)), 1e-12f);
   Eigen::VectorXf energy;
@@ -180,8 +180,8 @@ TEST(EnergyModel, ExpectedEnergyGrowsWithBeta) {
   // Small beta puts eps near 0 or 1 (nearly real transitions): low energy.
   common::Rng rng(6);
   EnergyModel model(small_config({64, 64}), kObsDim, kActDim, rng);
-  const TransitionBatch t = random_batch(512, rng, 3.0f);
-  const TransitionBatch t1 = random_batch(512, rng, 3.0f);
+  const common::TransitionBatch t = random_batch(512, rng, 3.0f);
+  const common::TransitionBatch t1 = random_batch(512, rng, 3.0f);
   const float low = model.estimate_energy(t, t1, 0.01f, rng);
   const float mid = model.estimate_energy(t, t1, 0.2f, rng);
   const float high = model.estimate_energy(t, t1, 1.0f, rng);

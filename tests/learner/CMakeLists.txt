@@ -1,9 +1,4 @@
 # tests for learner
-# continuous-transition buffer + mixup
-mact_add_test(NAME learner_continuous_buffer_test SOURCES continuous_buffer_test.cpp
-  LIBS mact::learner LABEL unit TIMEOUT 120)
-mact_add_test(NAME learner_mixup_test SOURCES mixup_test.cpp
-  LIBS mact::learner LABEL unit TIMEOUT 120)
 # SAC
 mact_add_test(NAME learner_sac_test SOURCES sac_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
 # In-process trainer end to end (label learning: part of the default test set, minutes)

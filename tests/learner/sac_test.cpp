@@ -23,8 +23,8 @@ namespace {
 
 using common::RowMatrix;
 
-TransitionBatch random_batch(int batch, int obs_dim, int act_dim, common::Rng& rng) {
-  TransitionBatch b;
+common::TransitionBatch random_batch(int batch, int obs_dim, int act_dim, common::Rng& rng) {
+  common::TransitionBatch b;
   b.resize(batch, obs_dim, act_dim);
   std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
   for (Eigen::Index i = 0; i < b.obs.size(); ++i) b.obs.data()[i] = uniform(rng);
@@ -97,7 +97,7 @@ TEST(SacTest, LearnsToyPointReachingTask) {
   };
   for (int i = 0; i < 500; ++i) step(uniform(rng));
 
-  TransitionBatch batch;
+  common::TransitionBatch batch;
   batch.resize(config.batch_size, 2, 1);
   batch.terminal.setZero();
   std::vector<double> entropies;
@@ -130,7 +130,7 @@ TEST(SacTest, TerminalTransitionsRegressOntoTheReward) {
   config.critic_learning_rate = 3e-3f;
   Sac sac(3, 2, config, 3);
   common::Rng rng(4);
-  TransitionBatch batch = random_batch(config.batch_size, 3, 2, rng);
+  common::TransitionBatch batch = random_batch(config.batch_size, 3, 2, rng);
   batch.reward.setConstant(2.5f);
   batch.terminal.setOnes();
   SacStats stats;
@@ -142,7 +142,7 @@ TEST(SacTest, TerminalTransitionsRegressOntoTheReward) {
 
 TEST(SacTest, AlphaMovesTowardsTargetEntropy) {
   common::Rng rng(5);
-  const TransitionBatch batch = random_batch(32, 4, 2, rng);
+  const common::TransitionBatch batch = random_batch(32, 4, 2, rng);
   for (const float target : {-2.0f, 5.0f}) {
     SacConfig config = small_config();
     config.target_entropy = target;
@@ -175,7 +175,7 @@ TEST(SacTest, TargetsMoveByTau) {
   Sac sac(4, 2, config, 12);
   EXPECT_EQ(sac.target_critic(0).parameters(), sac.critic(0).parameters());
   common::Rng rng(6);
-  const TransitionBatch batch = random_batch(32, 4, 2, rng);
+  const common::TransitionBatch batch = random_batch(32, 4, 2, rng);
   for (int i = 0; i < 3; ++i) {
     const Eigen::VectorXf old_target_1 = sac.target_critic(0).parameters();
     const Eigen::VectorXf old_target_2 = sac.target_critic(1).parameters();
@@ -191,7 +191,7 @@ TEST(SacTest, TargetsMoveByTau) {
 TEST(SacTest, CheckpointRoundTripResumesExactly) {
   const SacConfig config = small_config();
   common::Rng rng(9);
-  const TransitionBatch batch = random_batch(32, 4, 2, rng);
+  const common::TransitionBatch batch = random_batch(32, 4, 2, rng);
   Sac original(4, 2, config, 1);
   for (int i = 0; i < 5; ++i) original.update(batch);
   const std::string path = temp_path("checkpoint");
@@ -246,7 +246,7 @@ TEST(SacTest, UpdateAllocatesNothingAfterConstruction) {
   config.batch_size = 256;
   Sac sac(54, 2, config, 1);
   common::Rng rng(10);
-  const TransitionBatch batch = random_batch(256, 54, 2, rng);
+  const common::TransitionBatch batch = random_batch(256, 54, 2, rng);
   long allocations = 0;
   {
     mact::testing::AllocationCounter counter;

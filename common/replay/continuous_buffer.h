@@ -49,10 +49,10 @@
 #include <vector>
 
 #include "common/util/rng.h"
-#include "learner/transition_batch.h"
-#include "learner/transition_chunk.h"
+#include "common/replay/transition_batch.h"
+#include "common/replay/transition_chunk.h"
 
-namespace mact::learner {
+namespace mact::common {
 
 /// Definition of a ContinuousTransitionBuffer; validate() throws
 /// common::ConfigError naming the field.
@@ -95,6 +95,8 @@ struct BufferCounters {
   std::uint64_t continuity_breaks = 0;  ///< expected step, but tail evicted or obs[0] != tail
   std::uint64_t records_evicted = 0;
   std::uint64_t untracked_sequences = 0;
+  /// Chunks that started a newer incarnation of a tracked (actor, agent).
+  std::uint64_t new_incarnations = 0;
 
   std::uint64_t dropped_total() const;
 };
@@ -107,7 +109,9 @@ class ContinuousTransitionBuffer {
 
   /// Validates and stores a chunk of consecutive steps of one agent. Never
   /// throws or aborts on bad data: a bad chunk is dropped as a whole, counted,
-  /// and its status returned. Per (actor_id, agent_id): episode_id must not
+  /// and its status returned. Per (actor_id, agent_id): the incarnation must
+  /// not decrease (a higher one is a restarted actor: a new sequence whose
+  /// episode ids start afresh); within an incarnation episode_id must not
   /// decrease; within an episode, first_step must not go back and no step may
   /// follow the episode's end (a terminal step or a truncated chunk).
   ChunkStatus add_chunk(const TransitionChunk& chunk);
@@ -163,6 +167,7 @@ class ContinuousTransitionBuffer {
  private:
   struct ChunkView {
     std::uint32_t actor_id;
+    std::uint32_t incarnation;
     std::uint32_t agent_id;
     std::uint64_t episode_id;
     std::uint32_t first_step;
@@ -176,6 +181,7 @@ class ContinuousTransitionBuffer {
   };
   // Cold: continuation state of one (actor, agent).
   struct SequenceState {
+    std::uint32_t incarnation = 0;
     std::uint64_t episode_id = 0;
     std::uint32_t next_step = 0;    // expected first_step of the next chunk
     bool open = false;              // episode not ended
@@ -218,4 +224,4 @@ class ContinuousTransitionBuffer {
   BufferCounters counters_;
 };
 
-}  // namespace mact::learner
+}  // namespace mact::common

@@ -1,11 +1,11 @@
-#include "learner/mixup.h"
+#include "common/replay/mixup.h"
 
 #include <cmath>
 
 #include "common/check.h"
 #include "common/util/config_error.h"
 
-namespace mact::learner {
+namespace mact::common {
 
 void MixupConfig::validate() const {
   common::require(std::isfinite(initial_beta) && initial_beta > 0.0f && initial_beta <= 1.0f,
@@ -78,4 +78,4 @@ void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common
   }
 }
 
-}  // namespace mact::learner
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "learner/continuous_buffer.h"
+#include "common/replay/continuous_buffer.h"
 
 #include <cmath>
 #include <cstring>
@@ -11,7 +11,7 @@
 
 #include "common/util/config_error.h"
 
-namespace mact::learner {
+namespace mact::common {
 namespace {
 
 // Observations encode where they come from, so a sampled row can be traced:
@@ -461,4 +461,4 @@ TEST(ContinuousBuffer, SequenceTableIsBounded) {
 }
 
 }  // namespace
-}  // namespace mact::learner
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "learner/continuous_buffer.h"
+#include "common/replay/continuous_buffer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include "common/check.h"
 #include "common/util/config_error.h"
 
-namespace mact::learner {
+namespace mact::common {
 
 namespace {
 
@@ -156,7 +156,7 @@ ChunkStatus ContinuousTransitionBuffer::add_chunk(const TransitionChunk& chunk) 
       chunk.terminals.size() != n || chunk.next_obs_last.size() != obs_dim_) {
     return drop(ChunkStatus::kBadSize, steps);
   }
-  const ChunkView view{chunk.actor_id,       chunk.agent_id,       chunk.episode_id,
+  const ChunkView view{chunk.actor_id,       chunk.incarnation,    chunk.agent_id,       chunk.episode_id,
                        chunk.first_step,     steps,                chunk.obs.data(),
                        chunk.actions.data(), chunk.rewards.data(), chunk.terminals.data(),
                        chunk.truncated,      chunk.next_obs_last.data()};
@@ -173,7 +173,7 @@ ChunkStatus ContinuousTransitionBuffer::add_step(std::uint32_t actor_id, std::ui
     return drop(ChunkStatus::kBadSize, 1);
   }
   const std::uint8_t terminal_flag = terminal ? 1 : 0;
-  const ChunkView view{actor_id,       agent_id,      episode_id,
+  const ChunkView view{actor_id,       0,             agent_id,      episode_id,
                        step,           1,             obs.data(),
                        action.data(),  &reward,       &terminal_flag,
                        episode_end && !terminal,      next_obs.data()};
@@ -220,8 +220,13 @@ ChunkStatus ContinuousTransitionBuffer::ingest(const ChunkView& chunk) {
   auto it = sequences_.find(key);
   if (it != sequences_.end()) {
     const SequenceState& state = it->second;
-    if (chunk.episode_id < state.episode_id) return drop(ChunkStatus::kOutOfOrder, steps);
-    if (chunk.episode_id == state.episode_id) {
+    if (chunk.incarnation < state.incarnation) return drop(ChunkStatus::kOutOfOrder, steps);
+    if (chunk.incarnation > state.incarnation) {
+      // The actor restarted: its episode ids start again, nothing continues.
+      ++counters_.new_incarnations;
+    } else if (chunk.episode_id < state.episode_id) {
+      return drop(ChunkStatus::kOutOfOrder, steps);
+    } else if (chunk.episode_id == state.episode_id) {
       if (!state.open || chunk.first_step < state.next_step) {
         return drop(ChunkStatus::kOutOfOrder, steps);
       }
@@ -269,6 +274,7 @@ ChunkStatus ContinuousTransitionBuffer::ingest(const ChunkView& chunk) {
 
   if (state != nullptr) {
     const std::uint64_t last_serial = serial_of_step(n - 1);  // reads the old tail_serial
+    state->incarnation = chunk.incarnation;
     state->episode_id = chunk.episode_id;
     state->next_step = chunk.first_step + static_cast<std::uint32_t>(n);
     state->open = chunk.terminals[n - 1] == 0 && !chunk.truncated;
@@ -341,4 +347,4 @@ void ContinuousTransitionBuffer::sample_with_successor(int n, common::Rng& rng, 
   }
 }
 
-}  // namespace mact::learner
+}  // namespace mact::common

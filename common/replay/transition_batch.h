@@ -6,9 +6,8 @@
 
 #include "common/nn/matrix.h"
 
-namespace mact::learner {
+namespace mact::common {
 
-using common::RowMatrix;
 
 struct TransitionBatch {
   RowMatrix obs;            ///< batch x obs_dim
@@ -30,4 +29,4 @@ struct TransitionBatch {
   }
 };
 
-}  // namespace mact::learner
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "learner/mixup.h"
+#include "common/replay/mixup.h"
 
 #include <cmath>
 #include <cstring>
@@ -8,7 +8,7 @@
 
 #include "common/util/config_error.h"
 
-namespace mact::learner {
+namespace mact::common {
 namespace {
 
 TransitionBatch random_batch(int n, int obs_dim, int act_dim, common::Rng& rng) {
@@ -254,4 +254,4 @@ TEST(Mixup, SeededMixIsReproducible) {
 }
 
 }  // namespace
-}  // namespace mact::learner
+}  // namespace mact::common

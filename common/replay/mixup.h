@@ -13,9 +13,9 @@
 
 #include "common/check.h"
 #include "common/util/rng.h"
-#include "learner/transition_batch.h"
+#include "common/replay/transition_batch.h"
 
-namespace mact::learner {
+namespace mact::common {
 
 /// Definition of the mixup step; validate() throws common::ConfigError.
 struct MixupConfig {
@@ -102,4 +102,4 @@ void mix(const TransitionBatch& t, const TransitionBatch& t1, float beta, common
          TransitionBatch& out, Eigen::VectorXf* eps_out = nullptr, const MixGuard& guard = {},
          int* unmixed_out = nullptr);
 
-}  // namespace mact::learner
+}  // namespace mact::common

@@ -12,12 +12,18 @@
 #include <cstdint>
 #include <vector>
 
-namespace mact::learner {
+namespace mact::common {
 
 struct TransitionChunk {
-  std::uint32_t actor_id = 0;    ///< the actor process that produced the steps
-  std::uint32_t agent_id = 0;    ///< the robot within that actor
-  std::uint64_t episode_id = 0;  ///< non-decreasing per (actor_id, agent_id)
+  std::uint32_t actor_id = 0;     ///< the actor process that produced the steps
+  /// Grows each time an actor with this id starts: a higher one is a new
+  /// sequence (episode ids start again), a lower one is stale.
+  std::uint32_t incarnation = 0;
+  /// The agent within that actor, unique over its arenas (arena * agents + agent).
+  std::uint32_t agent_id = 0;
+  std::uint64_t episode_id = 0;   ///< non-decreasing per (actor_id, incarnation, agent_id)
+  /// Version of the policy that chose the actions (0: random warm-up actions).
+  std::uint64_t policy_version = 0;
   std::uint32_t first_step = 0;  ///< episode step index of obs[0]
   int obs_dim = 0;               ///< floats per observation
   int act_dim = 0;               ///< floats per action
@@ -35,4 +41,4 @@ struct TransitionChunk {
   int steps() const { return static_cast<int>(rewards.size()); }
 };
 
-}  // namespace mact::learner
+}  // namespace mact::common
