@@ -58,6 +58,7 @@ add_subdirectory(learner)
 add_subdirectory(discriminator)
 add_subdirectory(actor)
 add_subdirectory(gateway)
+add_subdirectory(deploy/tools)
 
 if(MACT_BUILD_TESTS)
   enable_testing()

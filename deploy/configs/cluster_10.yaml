@@ -1,0 +1,13 @@
+# A local cluster for 10 agents: one learner, one discriminator, two actors
+# over DDS on this machine. Run from the repository root:
+#   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml
+# Keys and behaviour: docs/CLUSTER.md, "Launcher". Paths are relative to the
+# folder mact_launch runs in. The processes read the training YAML (their own
+# default); point a role at its own file when it has one.
+bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
+output_dir: runs/cluster_10
+domain: 0
+learner: {config: deploy/configs/train_10.yaml}
+discriminator: {config: deploy/configs/train_10.yaml, enabled: true}
+actors: {count: 2, config: deploy/configs/train_10.yaml}
+restart: {policy: on_failure, max_restarts: 3}

@@ -1,0 +1,89 @@
+#pragma once
+/// The cluster YAML read by mact_launch (deploy/configs/cluster_*.yaml; keys in
+/// docs/CLUSTER.md, "Launcher") and the children it describes.
+///
+/// Relative paths (bin_dir, output_dir, each role's config and program) are
+/// relative to the folder mact_launch runs in, not to the YAML file: the
+/// children run there too and get the paths as written.
+
+#include <string>
+#include <vector>
+
+#include "common/process/supervisor.h"
+
+namespace mact::launch {
+
+/// One kind of child: learner, discriminator or actor.
+struct RoleConfig {
+  /// The role's own YAML, passed with flags.config; required.
+  std::string config;
+  /// The executable, relative to bin_dir (or absolute).
+  std::string program;
+  /// Appended to the child's argv after the launcher's own flags.
+  std::vector<std::string> extra_args;
+  /// stop_all() waits this long after SIGINT before SIGTERM; seconds, >= 0.
+  double stop_grace_seconds = 5.0;
+};
+
+/// The command-line flags the children are given. Empty: the flag (and its
+/// value) is left out.
+struct ChildFlags {
+  std::string config = "-c";
+  std::string domain = "--domain";
+  std::string output_dir = "-o";  ///< learner only
+  std::string actor_id = "--actor-id";
+};
+
+struct ClusterConfig {
+  /// The YAML this came from ("" when built in code); names it in messages.
+  std::string source;
+  /// Where learner/, discriminator/ and actor/ (the build tree) are.
+  std::string bin_dir = "build";
+  /// Run folder: the learner's output (-o) and logs/<child>.log.
+  std::string output_dir = "runs/cluster";
+  /// DDS domain id, in [0, 232].
+  int domain = 0;
+
+  RoleConfig learner{"", "learner/mact_learner", {}, 30.0};
+  RoleConfig discriminator{"", "discriminator/mact_discriminator", {}, 5.0};
+  bool discriminator_enabled = true;
+  RoleConfig actor{"", "actor/mact_actor", {}, 5.0};
+  /// Actors started, with ids 1..actor_count; in [0, 256].
+  int actor_count = 1;
+
+  process::RestartPolicy restart_policy = process::RestartPolicy::kOnFailure;
+  /// Per child, over the run; >= 0.
+  int max_restarts = 3;
+  /// Before the first restart of a child; doubled for each further one, up to
+  /// max_backoff_seconds. Seconds, >= 0.
+  double backoff_seconds = 1.0;
+  double max_backoff_seconds = 30.0;
+  /// After SIGTERM, before SIGKILL, for every child; seconds, >= 0.
+  double terminate_grace_seconds = 5.0;
+
+  ChildFlags flags;
+
+  /// Throws common::ConfigError naming the file, field and value.
+  void validate() const;
+};
+
+/// Reads and validates a cluster YAML; unknown keys are errors. Throws
+/// common::ConfigError naming the file and the field.
+ClusterConfig load_cluster_config(const std::string& path);
+
+/// A child to start: what to run and how to supervise it.
+struct ChildPlan {
+  process::ProcessSpec spec;
+  process::SupervisedOptions options;
+};
+
+/// Every child of the cluster, in start order: learner, discriminator (if
+/// enabled), actor_1..actor_N, each with its log in <output_dir>/logs/<name>.log.
+/// Stop order: actors first, then the discriminator, the learner last.
+/// The one place the children's argv is built:
+///   <bin_dir>/<learner.program> -c <learner.config> --domain D -o <output_dir> <extra_args>
+///   <bin_dir>/<discriminator.program> -c <config> --domain D <extra_args>
+///   <bin_dir>/<actor.program> -c <config> --domain D --actor-id K <extra_args>
+std::vector<ChildPlan> plan_children(const ClusterConfig& config);
+
+}  // namespace mact::launch

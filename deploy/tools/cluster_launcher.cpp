@@ -1,0 +1,116 @@
+#include "deploy/tools/cluster_launcher.h"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <stdexcept>
+#include <thread>
+
+namespace mact::launch {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::chrono::milliseconds kPollPeriod(100);
+constexpr std::chrono::seconds kProgressPeriod(1);
+
+std::string command_line(const std::vector<std::string>& argv) {
+  std::string line;
+  for (const std::string& arg : argv) line += (line.empty() ? "" : " ") + arg;
+  return line;
+}
+
+void log_event(const process::SupervisorEvent& event) {
+  using Kind = process::SupervisorEvent::Kind;
+  if (event.kind == Kind::kRestarted) {
+    spdlog::info("{}", process::describe(event));
+  } else if (event.kind == Kind::kGaveUp || event.kind == Kind::kRestartFailed) {
+    spdlog::error("{}", process::describe(event));
+  } else {
+    spdlog::warn("{}", process::describe(event));
+  }
+}
+
+std::string how_stopped(const process::StopResult& result) {
+  const std::string who = result.name + " (pid " + std::to_string(result.pid) + ")";
+  const std::string how = result.status ? process::describe_status(*result.status) : "never ran";
+  if (!result.was_running) return who + " was not running; its last run " + how;
+  return "stopped " + who + ": " + how + " after " + process::signal_name(result.last_signal);
+}
+
+}  // namespace
+
+std::string default_progress_line(const ClusterStatus& status) {
+  return "cluster: " + std::to_string(status.running) + "/" + std::to_string(status.children) +
+         " running, " + std::to_string(status.restarts) + " restarts, up " +
+         std::to_string(status.elapsed.count()) + " s";
+}
+
+ClusterLauncher::ClusterLauncher(ClusterConfig config)
+    : config_(std::move(config)),
+      plans_(plan_children(config_)),
+      supervisor_(log_event),
+      progress_hook_([](const ClusterStatus& s) { spdlog::info("{}", default_progress_line(s)); }) {}
+
+void ClusterLauncher::start() {
+  started_ = Clock::now();
+  std::filesystem::create_directories(std::filesystem::path(config_.output_dir) / "logs");
+  for (const ChildPlan& plan : plans_) {
+    pid_t pid = -1;
+    try {
+      pid = supervisor_.add(plan.spec, plan.options);
+    } catch (const std::exception&) {
+      stop_children(nullptr);
+      throw;
+    }
+    spdlog::info("started {} (pid {}): {}  [log {}]", plan.spec.name, pid,
+                 command_line(plan.spec.argv), plan.spec.log_path);
+  }
+}
+
+int ClusterLauncher::run(const std::atomic<bool>& stop_requested, const std::atomic<bool>& hurry) {
+  Clock::time_point next_progress = Clock::now() + kProgressPeriod;
+  int exit_code = 0;
+  while (!stop_requested.load()) {
+    supervisor_.poll();
+    const process::ChildInfo learner = *supervisor_.child("learner");
+    if (learner.state == process::ChildState::kExited ||
+        learner.state == process::ChildState::kGaveUp) {
+      const bool clean = learner.last_status && process::exited_cleanly(*learner.last_status);
+      spdlog::log(clean ? spdlog::level::info : spdlog::level::err,
+                  "the learner has ended ({}): stopping the cluster",
+                  learner.last_status ? process::describe_status(*learner.last_status) : "?");
+      exit_code = clean ? 0 : 1;
+      break;
+    }
+    if (Clock::now() >= next_progress) {
+      next_progress += kProgressPeriod;
+      if (progress_hook_) progress_hook_(status());
+    }
+    std::this_thread::sleep_for(kPollPeriod);
+  }
+  if (stop_requested.load()) {
+    spdlog::info("stopping: actors, then the discriminator, the learner last (up to {} s); "
+                 "Ctrl-C again to kill at once", config_.learner.stop_grace_seconds);
+  }
+  stop_children(&hurry);
+  return exit_code;
+}
+
+void ClusterLauncher::stop_children(const std::atomic<bool>* hurry) {
+  for (const process::StopResult& result : supervisor_.stop_all(hurry)) {
+    const bool forced = result.last_signal == SIGKILL;
+    spdlog::log(forced ? spdlog::level::warn : spdlog::level::info, "{}", how_stopped(result));
+  }
+}
+
+ClusterStatus ClusterLauncher::status() const {
+  ClusterStatus status;
+  status.elapsed = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_);
+  status.details = supervisor_.children();
+  status.children = static_cast<int>(status.details.size());
+  status.running = supervisor_.running_count();
+  status.restarts = supervisor_.total_restarts();
+  return status;
+}
+
+}  // namespace mact::launch

@@ -1,0 +1,90 @@
+// mact_launch: starts a local MACT cluster (learner, discriminator, N actors)
+// from a cluster YAML, supervises it and stops it in order on Ctrl-C. See
+// docs/CLUSTER.md, "Launcher".
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "common/util/config_error.h"
+#include "deploy/tools/cluster_launcher.h"
+
+namespace {
+
+std::atomic<bool> g_stop_requested{false};
+std::atomic<bool> g_hurry{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "used from a signal handler");
+
+// Only sets flags: the main loop polls them. A second signal cuts the stop
+// graces short.
+void on_signal(int) {
+  if (g_stop_requested.exchange(true)) g_hurry.store(true);
+}
+
+void install_signal_handlers() {
+  struct sigaction action {};
+  action.sa_handler = on_signal;
+  sigemptyset(&action.sa_mask);
+  for (int s : {SIGINT, SIGTERM, SIGHUP}) sigaction(s, &action, nullptr);
+}
+
+struct Overrides {
+  std::string bin_dir, output_dir;
+  int domain = -1, actors = -1;
+};
+
+void apply(const Overrides& o, mact::launch::ClusterConfig& config) {
+  if (!o.bin_dir.empty()) config.bin_dir = o.bin_dir;
+  if (!o.output_dir.empty()) config.output_dir = o.output_dir;
+  if (o.domain >= 0) config.domain = o.domain;
+  if (o.actors >= 0) config.actor_count = o.actors;
+  config.validate();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mact_launch: run a local MACT cluster (learner, discriminator, actors) as child\n"
+               "processes. Logs go to <output_dir>/logs/<child>.log; a child that dies is\n"
+               "reported and restarted as the config says. Ctrl-C (SIGINT/SIGTERM) stops the\n"
+               "actors, then the discriminator, the learner last; a second Ctrl-C kills at once."};
+  std::string config_path = "deploy/configs/cluster_10.yaml";
+  Overrides o;
+  bool print_only = false;
+  app.add_option("-c,--config", config_path, "cluster YAML")->capture_default_str();
+  app.add_option("--bin-dir", o.bin_dir, "override: bin_dir (the build folder)");
+  app.add_option("-o,--output-dir", o.output_dir, "override: output_dir");
+  app.add_option("--domain", o.domain, "override: DDS domain id (0..232)");
+  app.add_option("--actors", o.actors, "override: actors.count");
+  app.add_flag("--print-commands", print_only, "print each child's command line and exit");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    mact::launch::ClusterConfig config = mact::launch::load_cluster_config(config_path);
+    apply(o, config);
+    if (print_only) {
+      for (const mact::launch::ChildPlan& plan : mact::launch::plan_children(config)) {
+        std::cout << plan.spec.name << ":";
+        for (const std::string& arg : plan.spec.argv) std::cout << " " << arg;
+        std::cout << "  > " << plan.spec.log_path << "\n";
+      }
+      return 0;
+    }
+    install_signal_handlers();
+    mact::launch::ClusterLauncher launcher(config);
+    // PROGRESS HOOK: the live progress line (from the mact/learner_stats and
+    // mact/actor_stats topics, read by the stats monitor) goes here, through
+    // launcher.set_progress_hook(...). It is called about once a second from
+    // the main loop; until then the default line counts children and restarts.
+    launcher.start();
+    return launcher.run(g_stop_requested, g_hurry);
+  } catch (const mact::common::ConfigError& e) {
+    std::cerr << "mact_launch: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mact_launch: error: " << e.what() << std::endl;
+    return 1;
+  }
+}

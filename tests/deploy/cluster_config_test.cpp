@@ -1,0 +1,145 @@
+#include "deploy/tools/cluster_config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/util/config_error.h"
+#include "tests/common/process/process_test_util.h"
+
+namespace mact::launch {
+namespace {
+
+using process::testing::ScratchDir;
+using Args = std::vector<std::string>;
+
+const std::string kFakeConfigs = std::string(MACT_SOURCE_DIR) + "/tests/deploy/fake_configs";
+
+class ClusterConfigTest : public ::testing::Test {
+ protected:
+  std::string write(const std::string& yaml) {
+    const std::string path = dir_.file("cluster.yaml");
+    std::ofstream(path) << yaml;
+    return path;
+  }
+  std::string roles() const {
+    return "learner: {config: " + kFakeConfigs + "/learner.yaml}\n" +
+           "discriminator: {config: " + kFakeConfigs + "/discriminator.yaml}\n" +
+           "actors: {count: 2, config: " + kFakeConfigs + "/actor.yaml}\n";
+  }
+  // The ConfigError message of loading `yaml`, "" if it loads.
+  std::string error_of(const std::string& yaml) {
+    try {
+      load_cluster_config(write(yaml));
+    } catch (const common::ConfigError& e) {
+      return e.what();
+    }
+    return "";
+  }
+
+  ScratchDir dir_{"mact_cluster_config_test"};
+};
+
+TEST_F(ClusterConfigTest, BuildsTheChildrensArgv) {
+  const ClusterConfig config =
+      load_cluster_config(write("bin_dir: build\noutput_dir: runs/c10\ndomain: 7\n" + roles()));
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].spec.name, "learner");
+  EXPECT_EQ(plans[0].spec.argv, (Args{"build/learner/mact_learner", "-c",
+                                      kFakeConfigs + "/learner.yaml", "--domain", "7", "-o",
+                                      "runs/c10"}));
+  EXPECT_EQ(plans[0].spec.log_path, "runs/c10/logs/learner.log");
+  EXPECT_EQ(plans[1].spec.name, "discriminator");
+  EXPECT_EQ(plans[1].spec.argv, (Args{"build/discriminator/mact_discriminator", "-c",
+                                      kFakeConfigs + "/discriminator.yaml", "--domain", "7"}));
+  for (int k = 1; k <= 2; ++k) {
+    const ChildPlan& actor = plans[static_cast<std::size_t>(k + 1)];
+    EXPECT_EQ(actor.spec.name, "actor_" + std::to_string(k));
+    EXPECT_EQ(actor.spec.argv, (Args{"build/actor/mact_actor", "-c", kFakeConfigs + "/actor.yaml",
+                                     "--domain", "7", "--actor-id", std::to_string(k)}));
+    EXPECT_EQ(actor.spec.log_path, "runs/c10/logs/actor_" + std::to_string(k) + ".log");
+  }
+  // Actors stop first, the learner last and with the longest grace.
+  EXPECT_EQ(plans[2].options.stop_order, 0);
+  EXPECT_EQ(plans[1].options.stop_order, 1);
+  EXPECT_EQ(plans[0].options.stop_order, 2);
+  EXPECT_EQ(plans[0].options.stop_grace.count(), 30000);
+  EXPECT_EQ(plans[2].options.stop_grace.count(), 5000);
+  // Defaults: restart on failure, 3 times, from 1 s.
+  EXPECT_EQ(plans[2].options.restart.policy, process::RestartPolicy::kOnFailure);
+  EXPECT_EQ(plans[2].options.restart.max_restarts, 3);
+  EXPECT_EQ(plans[2].options.restart.backoff.count(), 1000);
+}
+
+TEST_F(ClusterConfigTest, FlagsProgramsAndExtraArgsAreOverridable) {
+  const ClusterConfig config = load_cluster_config(write(
+      "bin_dir: /opt/mact\ndomain: 3\n"
+      "learner: {config: " + kFakeConfigs + "/learner.yaml, program: bin/learner, "
+      "extra_args: [--seed, '5'], stop_grace_seconds: 60}\n"
+      "discriminator: {enabled: false}\n"
+      "actors: {count: 1, config: " + kFakeConfigs + "/actor.yaml, program: /usr/bin/actor}\n"
+      "restart: {policy: never, max_restarts: 0, backoff_seconds: 0.5, max_backoff_seconds: 2}\n"
+      "terminate_grace_seconds: 1\n"
+      "flags: {config: --config, output_dir: '', actor_id: --id}\n"));
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 2u) << "the discriminator is disabled";
+  EXPECT_EQ(plans[0].spec.argv, (Args{"/opt/mact/bin/learner", "--config",
+                                      kFakeConfigs + "/learner.yaml", "--domain", "3", "--seed",
+                                      "5"}))
+      << "an empty flag leaves the option out";
+  EXPECT_EQ(plans[0].options.stop_grace.count(), 60000);
+  EXPECT_EQ(plans[1].spec.argv, (Args{"/usr/bin/actor", "--config", kFakeConfigs + "/actor.yaml",
+                                      "--domain", "3", "--id", "1"}));
+  EXPECT_EQ(plans[1].options.restart.policy, process::RestartPolicy::kNever);
+  EXPECT_EQ(plans[1].options.restart.backoff.count(), 500);
+  EXPECT_EQ(plans[1].options.restart.max_backoff.count(), 2000);
+  EXPECT_EQ(plans[1].options.terminate_grace.count(), 1000);
+}
+
+TEST_F(ClusterConfigTest, UnknownKeyNamesFileAndKey) {
+  const std::string message = error_of(roles() + "restart: {polcy: never}\n");
+  EXPECT_NE(message.find(dir_.file("cluster.yaml") + ".restart"), std::string::npos) << message;
+  EXPECT_NE(message.find("polcy"), std::string::npos) << message;
+}
+
+TEST_F(ClusterConfigTest, BadValuesNameTheField) {
+  std::string message = error_of(roles() + "domain: 300\n");
+  EXPECT_NE(message.find("cluster.yaml.domain = 300"), std::string::npos) << message;
+  message = error_of(roles() + "restart: {policy: always}\n");
+  EXPECT_NE(message.find("cluster.yaml.restart.policy = 'always'"), std::string::npos) << message;
+  message = error_of(roles() + "restart: {max_restarts: -1}\n");
+  EXPECT_NE(message.find("restart.max_restarts = -1"), std::string::npos) << message;
+  message = error_of(roles() + "domain: zero\n");
+  EXPECT_NE(message.find("cluster.yaml.domain = 'zero'"), std::string::npos) << message;
+  message = error_of("learner: {config: no/such/learner.yaml}\nactors: {count: 0}\n"
+                     "discriminator: {enabled: false}\n");
+  EXPECT_NE(message.find("cluster.yaml.learner.config = 'no/such/learner.yaml': no such file"),
+            std::string::npos)
+      << message;
+  message = error_of("actors: {count: 1}\ndiscriminator: {enabled: false}\n"
+                     "learner: {config: " + kFakeConfigs + "/learner.yaml}\n");
+  EXPECT_NE(message.find("cluster.yaml.actors.config: required"), std::string::npos) << message;
+  EXPECT_EQ(error_of(roles()), "") << "the base config is valid";
+}
+
+TEST_F(ClusterConfigTest, NoActorsNeedNoActorConfig) {
+  const ClusterConfig config = load_cluster_config(write(
+      "learner: {config: " + kFakeConfigs + "/learner.yaml}\n"
+      "discriminator: {enabled: false}\nactors: {count: 0}\n"));
+  EXPECT_EQ(plan_children(config).size(), 1u);
+}
+
+TEST(ShippedClusterConfigTest, Cluster10Loads) {
+  // Its paths are relative to the repository root, where mact_launch runs.
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  const ClusterConfig config = load_cluster_config("deploy/configs/cluster_10.yaml");
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].spec.argv[0], "build/learner/mact_learner");
+  EXPECT_EQ(plans[3].spec.log_path, "runs/cluster_10/logs/actor_2.log");
+}
+
+}  // namespace
+}  // namespace mact::launch
