@@ -228,14 +228,14 @@ TEST_F(DdsRoundtrip, PolicyOf300kFloatsReachesALateJoiner) {
 TEST_F(DdsRoundtrip, BetaReachesALateJoiner) {
   mact::msg::Beta sent;
   sent.version(11);
-  sent.beta(0.375);
+  sent.mixup_beta(0.375);
   sent.measured_energy(0.0871);
   sent.tolerance(0.1);
   sent.discriminator_step(5000);
   sent.stamp_ns(-17);
   const auto got = roundtrip<mact::msg::BetaPubSubType>("beta", kBetaQos, sent, true);
   EXPECT_EQ(got.version(), 11u);
-  EXPECT_EQ(got.beta(), 0.375);
+  EXPECT_EQ(got.mixup_beta(), 0.375);
   EXPECT_EQ(got.measured_energy(), 0.0871);
   EXPECT_EQ(got.tolerance(), 0.1);
   EXPECT_EQ(got.discriminator_step(), 5000u);
