@@ -8,6 +8,10 @@
 ///   writer.write(beta);
 ///   Reader<mact::msg::BetaPubSubType> reader(participant, topic_name(kBetaTopic), kBetaQos.reader);
 ///   if (reader.wait_for_data(std::chrono::milliseconds(100))) while (auto s = reader.take()) use(*s);
+///
+/// Under ROS 2 names (topics.h), pass the type name as well:
+///   Writer<mact::msg::EpisodePubSubType> ros(participant, ros2_topic_name(kEpisodesTopic),
+///       kEpisodesQos.writer, ros2_type_name(type_name_of<mact::msg::EpisodePubSubType>()));
 
 #include <chrono>
 #include <cstddef>
@@ -53,16 +57,26 @@ bool poll_until(Predicate done, std::chrono::nanoseconds timeout) {
 
 }  // namespace detail
 
+/// The DDS type name the generated PubSubType registers, e.g. "mact::msg::Episode".
+template <typename PubSubType>
+std::string type_name_of() {
+  return PubSubType().getName();
+}
+
 template <typename PubSubType>
 class Writer {
  public:
   using Sample = typename PubSubType::type;
 
   /// Registers the type, makes (or reuses) the topic and a writer with the
-  /// named data_writer profile. Throws ConfigError/DdsError (see Participant).
-  Writer(Participant& participant, const std::string& topic, std::string_view qos_profile)
+  /// named data_writer profile. `type_name` registers the type under that
+  /// name instead of the generated one (empty: the generated one), e.g. a
+  /// ros2_type_name(). Throws ConfigError/DdsError (see Participant).
+  Writer(Participant& participant, const std::string& topic, std::string_view qos_profile,
+         const std::string& type_name = {})
       : participant_(participant),
-        writer_(participant.create_writer(participant.topic<PubSubType>(topic), qos_profile)) {}
+        writer_(participant.create_writer(participant.topic<PubSubType>(topic, type_name),
+                                          qos_profile)) {}
   ~Writer() { participant_.delete_writer(writer_); }
   Writer(const Writer&) = delete;
   Writer& operator=(const Writer&) = delete;
@@ -103,10 +117,13 @@ class Reader {
   using Sample = typename PubSubType::type;
 
   /// Registers the type, makes (or reuses) the topic and a reader with the
-  /// named data_reader profile. Throws ConfigError/DdsError (see Participant).
-  Reader(Participant& participant, const std::string& topic, std::string_view qos_profile)
+  /// named data_reader profile; `type_name` as for Writer. Throws
+  /// ConfigError/DdsError (see Participant).
+  Reader(Participant& participant, const std::string& topic, std::string_view qos_profile,
+         const std::string& type_name = {})
       : participant_(participant),
-        reader_(participant.create_reader(participant.topic<PubSubType>(topic), qos_profile)) {}
+        reader_(participant.create_reader(participant.topic<PubSubType>(topic, type_name),
+                                          qos_profile)) {}
   ~Reader() { participant_.delete_reader(reader_); }
   Reader(const Reader&) = delete;
   Reader& operator=(const Reader&) = delete;

@@ -87,6 +87,14 @@ fdds::Topic* Participant::topic(const std::string& name, const fdds::TypeSupport
     }
     return found->second;
   }
+  // Fast DDS 2.9 puts XTypes type information (and type objects) into
+  // discovery when a type object is registered for the type (fastddsgen
+  // -typeobject). Cyclone DDS 0.10 refuses that TypeInformation as invalid and
+  // drops the whole announcement, so it never sees the endpoint (while Fast
+  // DDS does match Cyclone's). Off for every MACT type: matching is by topic
+  // and type name, as for any @final type.
+  type->auto_fill_type_information(false);
+  type->auto_fill_type_object(false);
   if (participant_->find_type(type_name).get() == nullptr &&
       participant_->register_type(type) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("register_type('" + type_name + "') for topic '" + name + "' failed");

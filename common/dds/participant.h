@@ -53,12 +53,28 @@ class Participant {
 
   /// The topic `name` of the given type: the type is registered on first use,
   /// the topic is created once and then reused. Throws DdsError when the name
-  /// is already used with another type or Fast DDS fails.
+  /// is already used with another type or Fast DDS fails. Types are registered
+  /// without XTypes type information in discovery (Cyclone DDS 0.10 drops
+  /// endpoints that carry Fast DDS 2.9's; see docs/DDS.md).
   eprosima::fastdds::dds::Topic* topic(const std::string& name,
                                        const eprosima::fastdds::dds::TypeSupport& type);
   template <typename PubSubType>
   eprosima::fastdds::dds::Topic* topic(const std::string& name) {
     return topic(name, eprosima::fastdds::dds::TypeSupport(new PubSubType()));
+  }
+  /// As topic<PubSubType>(name), with the type registered under `type_name`
+  /// instead of the generated name (an empty type_name keeps the generated
+  /// one). For ROS 2 names:
+  ///   participant.topic<mact::msg::EpisodePubSubType>(
+  ///       ros2_topic_name(kEpisodesTopic), ros2_type_name("mact::msg::Episode"));
+  /// The same generated type may be registered under several names.
+  template <typename PubSubType>
+  eprosima::fastdds::dds::Topic* topic(const std::string& name, const std::string& type_name) {
+    eprosima::fastdds::dds::TypeSupport type(new PubSubType());
+    if (!type_name.empty()) {
+      type->setName(type_name.c_str());
+    }
+    return topic(name, type);
   }
 
   /// A data writer/reader on topic with the QoS of the named data_writer /

@@ -1,6 +1,8 @@
 #pragma once
 /// Topic names and the QoS profile names that go with them (DESIGN.md, "DDS
 /// contract"). Topic names are <prefix><name>; the prefix is configurable.
+/// ROS 2 names (for ROS 2 tools): topic "rt/<prefix><name>", type
+/// "<module>::msg::dds_::<Type>_" (ros2_topic_name, ros2_type_name).
 
 #include <string>
 #include <string_view>
@@ -26,6 +28,9 @@ struct QosProfiles {
   std::string_view reader;
 };
 inline constexpr QosProfiles kTransitionsQos{"mact_transitions_writer", "mact_transitions_reader"};
+/// A best-effort reader of mact/transitions for consumers that must never hold the
+/// actors back (the discriminator samples the stream; a lost chunk is a gap).
+inline constexpr std::string_view kTransitionsSamplerReader = "mact_transitions_sampler_reader";
 inline constexpr QosProfiles kPolicyQos{"mact_policy_writer", "mact_policy_reader"};
 inline constexpr QosProfiles kBetaQos{"mact_beta_writer", "mact_beta_reader"};
 inline constexpr QosProfiles kEpisodesQos{"mact_episodes_writer", "mact_episodes_reader"};
@@ -43,5 +48,24 @@ inline constexpr QosProfiles kEStopQos{"mact_estop_writer", "mact_estop_reader"}
 std::string topic_name(std::string_view prefix, std::string_view name);
 /// topic_name(kDefaultTopicPrefix, name).
 std::string topic_name(std::string_view name);
+
+/// What ROS 2 (rmw) puts in front of a ROS topic name on DDS.
+inline constexpr std::string_view kRos2TopicPrefix = "rt/";
+
+/// The DDS name of the ROS 2 topic "/<prefix><name>": "rt/<prefix><name>",
+/// e.g. ("mact/", "episodes") -> "rt/mact/episodes". Besides topic_name()'s
+/// checks, <prefix><name> must be a valid ROS 2 topic name: tokens of
+/// letters, digits and '_' separated by single '/', none starting with a
+/// digit, no trailing '/'. Otherwise throws ConfigError naming the value.
+std::string ros2_topic_name(std::string_view prefix, std::string_view name);
+/// ros2_topic_name(kDefaultTopicPrefix, name).
+std::string ros2_topic_name(std::string_view name);
+
+/// The DDS type name ROS 2 gives the type of a .msg file: the last scope gets
+/// "dds_::" in front and "_" behind, e.g. "mact::msg::Episode" ->
+/// "mact::msg::dds_::Episode_". A name already in that form is returned
+/// unchanged. dds_type_name must have at least two non-empty "::"-separated
+/// components of letters, digits and '_'; otherwise throws ConfigError.
+std::string ros2_type_name(std::string_view dds_type_name);
 
 }  // namespace mact::common::dds

@@ -121,5 +121,40 @@ TEST(DdsTopics, BadNamesAreConfigErrors) {
   expect_config_error_naming([] { topic_name("bad prefix/", "beta"); }, "bad prefix/");
 }
 
+TEST(DdsTopics, Ros2TopicNamesGetTheRtPrefix) {
+  EXPECT_EQ(ros2_topic_name(kEpisodesTopic), "rt/mact/episodes");
+  EXPECT_EQ(ros2_topic_name("lab1/", kLearnerStatsTopic), "rt/lab1/learner_stats");
+  EXPECT_EQ(ros2_topic_name("", "beta"), "rt/beta");
+}
+
+TEST(DdsTopics, InvalidRos2TopicNamesAreConfigErrors) {
+  expect_config_error_naming([] { ros2_topic_name("mact-1/", "beta"); }, "mact-1/beta");
+  expect_config_error_naming([] { ros2_topic_name("mact//", "beta"); }, "mact//beta");
+  expect_config_error_naming([] { ros2_topic_name("/mact/", "beta"); }, "/mact/beta");
+  expect_config_error_naming([] { ros2_topic_name("mact/", "beta/"); }, "mact/beta/");
+  expect_config_error_naming([] { ros2_topic_name("mact/", "2beta"); }, "mact/2beta");
+  expect_config_error_naming([] { ros2_topic_name("has space", "beta"); }, "has space");
+}
+
+TEST(DdsTopics, Ros2TypeNamesPutDdsScopeAndUnderscore) {
+  EXPECT_EQ(ros2_type_name("mact::msg::Episode"), "mact::msg::dds_::Episode_");
+  EXPECT_EQ(ros2_type_name("mact::msg::LearnerStats"), "mact::msg::dds_::LearnerStats_");
+  EXPECT_EQ(ros2_type_name("pkg::Type"), "pkg::dds_::Type_");
+  // Already ROS 2 names: unchanged, so the call is idempotent.
+  EXPECT_EQ(ros2_type_name("mact::msg::dds_::Episode_"), "mact::msg::dds_::Episode_");
+  EXPECT_EQ(ros2_type_name("geometry_msgs::msg::dds_::PoseStamped_"),
+            "geometry_msgs::msg::dds_::PoseStamped_");
+  // "dds_" without the trailing underscore on the type is not yet a ROS 2 name.
+  EXPECT_EQ(ros2_type_name("a::dds_::B"), "a::dds_::dds_::B_");
+}
+
+TEST(DdsTopics, MalformedTypeNamesAreConfigErrors) {
+  expect_config_error_naming([] { ros2_type_name("Episode"); }, "'Episode'");
+  expect_config_error_naming([] { ros2_type_name(""); }, "''");
+  expect_config_error_naming([] { ros2_type_name("mact::::Episode"); }, "mact::::Episode");
+  expect_config_error_naming([] { ros2_type_name("mact::msg::"); }, "mact::msg::");
+  expect_config_error_naming([] { ros2_type_name("mact::msg::Epi sode"); }, "Epi sode");
+}
+
 }  // namespace
 }  // namespace mact::common::dds
