@@ -64,5 +64,10 @@ if(MACT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   find_package(benchmark REQUIRED)
+  # Cyclone DDS (Debian's 0.10, installed by deploy/setup.sh) is a second DDS
+  # vendor for the interop tests (tests/interop/) only: no MACT process links
+  # it. REQUIRED so that the interop tests are never skipped silently; build
+  # with -DMACT_BUILD_TESTS=OFF where it is not installed.
+  find_package(CycloneDDS 0.10 REQUIRED)
   add_subdirectory(tests)
 endif()
