@@ -79,21 +79,21 @@ add_custom_command(
   COMMAND ${MACT_FASTDDSGEN_EXECUTABLE} -typeobject -replace -d ${MACT_TYPEOBJECT_DIR}
           ${PROJECT_SOURCE_DIR}/idl/episode.idl
   DEPENDS ${PROJECT_SOURCE_DIR}/idl/episode.idl
-  COMMENT "fastddsgen -typeobject: episode.idl for cyclone_type_information_test"
+  COMMENT "fastddsgen -typeobject: episode.idl for cyclone_interop_type_information_test"
   VERBATIM)
 add_library(mact_episode_typeobject STATIC ${MACT_TYPEOBJECT_SOURCES})
 target_include_directories(mact_episode_typeobject SYSTEM PUBLIC ${MACT_TYPEOBJECT_DIR})
 target_link_libraries(mact_episode_typeobject PUBLIC fastrtps fastcdr)
 
-add_executable(cyclone_type_information_test cyclone_type_information_test.cpp)
-target_link_libraries(cyclone_type_information_test PRIVATE mact::dds mact_episode_typeobject
+add_executable(cyclone_interop_type_information_test cyclone_interop_type_information_test.cpp)
+target_link_libraries(cyclone_interop_type_information_test PRIVATE mact::dds mact_episode_typeobject
   GTest::gtest GTest::gtest_main mact_warnings)
-target_compile_definitions(cyclone_type_information_test PRIVATE
+target_compile_definitions(cyclone_interop_type_information_test PRIVATE
   MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MACT_CYCLONE_COUNT="$<TARGET_FILE:cyclone_count>")
-add_dependencies(cyclone_type_information_test cyclone_count)
-add_test(NAME cyclone_type_information_test
+add_dependencies(cyclone_interop_type_information_test cyclone_count)
+add_test(NAME cyclone_interop_type_information_test
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/common/dds/run_isolated.sh
-          $<TARGET_FILE:cyclone_type_information_test>)
-set_tests_properties(cyclone_type_information_test PROPERTIES LABELS integration TIMEOUT 120
+          $<TARGET_FILE:cyclone_interop_type_information_test>)
+set_tests_properties(cyclone_interop_type_information_test PROPERTIES LABELS integration TIMEOUT 120
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
