@@ -28,9 +28,6 @@ struct QosProfiles {
   std::string_view reader;
 };
 inline constexpr QosProfiles kTransitionsQos{"mact_transitions_writer", "mact_transitions_reader"};
-/// A best-effort reader of mact/transitions for consumers that must never hold the
-/// actors back (the discriminator samples the stream; a lost chunk is a gap).
-inline constexpr std::string_view kTransitionsSamplerReader = "mact_transitions_sampler_reader";
 inline constexpr QosProfiles kPolicyQos{"mact_policy_writer", "mact_policy_reader"};
 inline constexpr QosProfiles kBetaQos{"mact_beta_writer", "mact_beta_reader"};
 inline constexpr QosProfiles kEpisodesQos{"mact_episodes_writer", "mact_episodes_reader"};
