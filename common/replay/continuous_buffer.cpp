@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "common/check.h"
+#include "common/nn/serialization.h"
 #include "common/util/config_error.h"
 
 namespace mact::common {
@@ -21,6 +25,12 @@ constexpr std::int64_t kMaxCapacity = std::int64_t{1} << 31;
 // practice: at least about half the records are transitions).
 constexpr int kMaxRejections = 64;
 
+constexpr char kCheckpointMagic[8] = {'M', 'A', 'C', 'T', 'B', 'U', 'F', '\0'};
+constexpr std::uint32_t kCheckpointVersion = 1;
+// Records ever written, as read from a checkpoint: far beyond any run (4e18),
+// and keeps the serial arithmetic of survives() from overflowing.
+constexpr std::uint64_t kMaxSerial = std::uint64_t{1} << 62;
+
 bool all_finite(const float* values, std::size_t count) {
   for (std::size_t i = 0; i < count; ++i) {
     if (!std::isfinite(values[i])) return false;
@@ -30,6 +40,22 @@ bool all_finite(const float* values, std::size_t count) {
 
 std::uint64_t sequence_key(std::uint32_t actor_id, std::uint32_t agent_id) {
   return (std::uint64_t{actor_id} << 32) | agent_id;
+}
+
+// Every counter in declaration order (the checkpoint's order); Counters is
+// BufferCounters or const BufferCounters.
+template <typename Counters, typename Visit>
+void visit_counters(Counters& counters, Visit&& visit) {
+  visit(counters.chunks_accepted);
+  visit(counters.steps_accepted);
+  for (auto& count : counters.dropped) visit(count);
+  visit(counters.steps_dropped);
+  visit(counters.segments_started);
+  visit(counters.gaps);
+  visit(counters.continuity_breaks);
+  visit(counters.records_evicted);
+  visit(counters.untracked_sequences);
+  visit(counters.new_incarnations);
 }
 
 }  // namespace
@@ -344,6 +370,257 @@ void ContinuousTransitionBuffer::sample_with_successor(int n, common::Rng& rng, 
     fill_row(t, row, slot);
     // A pair start is exactly "non-terminal with a stored successor in the segment".
     fill_row(t1, row, pair_pos_[slot] != kNoPair ? next_[slot] : slot);
+  }
+}
+
+void ContinuousTransitionBuffer::write(BinaryWriter& writer) const {
+  writer.bytes(kCheckpointMagic, sizeof kCheckpointMagic);
+  writer.u32(kCheckpointVersion);
+  writer.i64(capacity_);
+  writer.i32(config_.obs_dim);
+  writer.i32(config_.act_dim);
+  writer.i32(config_.max_sequences);
+  writer.checksum();
+
+  writer.u64(next_serial_);
+  writer.u64(pair_starts_.size());
+  writer.u64(sequences_.size());
+  visit_counters(counters_, [&](std::uint64_t value) { writer.u64(value); });
+  writer.checksum();
+
+  // The live records always occupy slots [0, live): all of them once the ring
+  // has wrapped, the first `live` before. Slot order, not serial order: the
+  // reader restores next_serial_ and capacity, hence every record's slot.
+  const auto live = static_cast<std::size_t>(live_records());
+  writer.bytes(obs_.data(), live * obs_dim_ * sizeof(float));
+  writer.bytes(action_.data(), live * act_dim_ * sizeof(float));
+  writer.bytes(reward_.data(), live * sizeof(float));
+  writer.bytes(next_.data(), live * sizeof(std::uint32_t));
+  writer.bytes(flags_.data(), live * sizeof(std::uint8_t));
+  writer.bytes(pair_starts_.data(), pair_starts_.size() * sizeof(std::uint32_t));
+  writer.checksum();
+
+  // By key: unordered_map iteration order would make equal states write different bytes.
+  std::vector<std::uint64_t> keys;
+  keys.reserve(sequences_.size());
+  for (const auto& entry : sequences_) keys.push_back(entry.first);
+  std::sort(keys.begin(), keys.end());
+  for (const std::uint64_t key : keys) {
+    const SequenceState& state = sequences_.at(key);
+    writer.u64(key);
+    writer.u32(state.incarnation);
+    writer.u64(state.episode_id);
+    writer.u32(state.next_step);
+    const std::uint8_t open = state.open ? 1 : 0;
+    writer.bytes(&open, sizeof open);
+    writer.u64(state.tail_serial);
+    writer.u64(state.last_serial);
+  }
+  writer.checksum();
+}
+
+void ContinuousTransitionBuffer::read(BinaryReader& reader) {
+  char magic[sizeof kCheckpointMagic];
+  reader.bytes(magic, sizeof magic, "magic");
+  if (std::memcmp(magic, kCheckpointMagic, sizeof magic) != 0) {
+    reader.fail("magic", "not a continuous replay buffer checkpoint");
+  }
+  const std::uint32_t version = reader.u32("format_version");
+  if (version != kCheckpointVersion) {
+    reader.fail("format_version", std::to_string(version) + ", this build reads " +
+                                      std::to_string(kCheckpointVersion));
+  }
+  const std::int64_t capacity = reader.i64("capacity");
+  const std::int32_t obs_dim = reader.i32("obs_dim");
+  const std::int32_t act_dim = reader.i32("act_dim");
+  const std::int32_t max_sequences = reader.i32("max_sequences");
+  reader.checksum("header_checksum");
+  auto expect_config = [&](const char* field, std::int64_t stored, std::int64_t own) {
+    if (stored != own) {
+      reader.fail(field, std::to_string(stored) + ", this buffer has " + std::to_string(own));
+    }
+  };
+  expect_config("capacity", capacity, capacity_);
+  expect_config("obs_dim", obs_dim, config_.obs_dim);
+  expect_config("act_dim", act_dim, config_.act_dim);
+  expect_config("max_sequences", max_sequences, config_.max_sequences);
+
+  // Everything goes into `loaded`; *this changes only in the final move.
+  ContinuousTransitionBuffer loaded(config_);
+  loaded.next_serial_ = reader.u64("records_written");
+  const std::uint64_t num_pairs = reader.u64("num_pairs");
+  const std::uint64_t num_sequences = reader.u64("num_sequences");
+  visit_counters(loaded.counters_, [&](std::uint64_t& value) { value = reader.u64("counters"); });
+  reader.checksum("state_checksum");
+  if (loaded.next_serial_ > kMaxSerial) {
+    reader.fail("records_written", "implausible value " + std::to_string(loaded.next_serial_));
+  }
+  const auto live = static_cast<std::uint64_t>(loaded.live_records());
+  if (num_pairs > live) {
+    reader.fail("num_pairs", std::to_string(num_pairs) + " pairs in " + std::to_string(live) +
+                                 " records");
+  }
+  if (num_sequences > static_cast<std::uint64_t>(config_.max_sequences)) {
+    reader.fail("num_sequences", std::to_string(num_sequences) + " > max_sequences " +
+                                     std::to_string(config_.max_sequences));
+  }
+  if (loaded.counters_.dropped[static_cast<std::size_t>(ChunkStatus::kAccepted)] != 0) {
+    reader.fail("counters", "accepted chunks counted as dropped");
+  }
+  if (loaded.counters_.records_evicted != loaded.next_serial_ - live) {
+    reader.fail("counters", "records_evicted " + std::to_string(loaded.counters_.records_evicted) +
+                                " != records written - live records " +
+                                std::to_string(loaded.next_serial_ - live));
+  }
+
+  const auto n = static_cast<std::size_t>(live);
+  reader.bytes(loaded.obs_.data(), n * obs_dim_ * sizeof(float), "obs");
+  reader.bytes(loaded.action_.data(), n * act_dim_ * sizeof(float), "action");
+  reader.bytes(loaded.reward_.data(), n * sizeof(float), "reward");
+  reader.bytes(loaded.next_.data(), n * sizeof(std::uint32_t), "next");
+  reader.bytes(loaded.flags_.data(), n * sizeof(std::uint8_t), "flags");
+  loaded.pair_starts_.resize(static_cast<std::size_t>(num_pairs));  // within the reserved capacity
+  reader.bytes(loaded.pair_starts_.data(), loaded.pair_starts_.size() * sizeof(std::uint32_t),
+               "pair_starts");
+  reader.checksum("records_checksum");
+  loaded.check_loaded_records(reader);
+
+  struct StoredSequence {
+    std::uint64_t key = 0;
+    std::uint8_t open = 0;
+    SequenceState state;
+  };
+  std::vector<StoredSequence> sequences(static_cast<std::size_t>(num_sequences));
+  for (StoredSequence& stored : sequences) {
+    stored.key = reader.u64("sequences.key");
+    stored.state.incarnation = reader.u32("sequences.incarnation");
+    stored.state.episode_id = reader.u64("sequences.episode_id");
+    stored.state.next_step = reader.u32("sequences.next_step");
+    reader.bytes(&stored.open, sizeof stored.open, "sequences.open");
+    stored.state.open = stored.open == 1;
+    stored.state.tail_serial = reader.u64("sequences.tail_serial");
+    stored.state.last_serial = reader.u64("sequences.last_serial");
+  }
+  reader.checksum("sequences_checksum");
+  std::vector<std::uint64_t> live_tails;
+  for (std::size_t i = 0; i < sequences.size(); ++i) {
+    const std::uint64_t key = sequences[i].key;
+    const SequenceState& state = sequences[i].state;
+    if (i > 0 && key <= sequences[i - 1].key) {
+      reader.fail("sequences.key", "not strictly increasing at sequence " + std::to_string(i));
+    }
+    if (sequences[i].open > 1) {
+      reader.fail("sequences.open", "invalid value " + std::to_string(sequences[i].open));
+    }
+    loaded.check_loaded_sequence(reader, state);
+    if (loaded.survives(state.tail_serial, 0)) live_tails.push_back(state.tail_serial);
+    loaded.sequences_.emplace(key, state);
+  }
+  // Two sequences continuing from one tail would both turn it into a transition.
+  std::sort(live_tails.begin(), live_tails.end());
+  if (std::adjacent_find(live_tails.begin(), live_tails.end()) != live_tails.end()) {
+    reader.fail("sequences.tail_serial", "two sequences share a tail record");
+  }
+
+  *this = std::move(loaded);
+}
+
+void ContinuousTransitionBuffer::check_loaded_records(const BinaryReader& reader) {
+  const auto live = static_cast<std::size_t>(live_records());
+  if (!all_finite(obs_.data(), live * obs_dim_)) reader.fail("obs", "contains non-finite values");
+  if (!all_finite(action_.data(), live * act_dim_)) {
+    reader.fail("action", "contains non-finite values");
+  }
+  if (!all_finite(reward_.data(), live)) reader.fail("reward", "contains non-finite values");
+
+  // Serial of a live slot: the one in [oldest, next_serial_) with that slot.
+  const auto cap = static_cast<std::uint64_t>(capacity_);
+  const std::uint64_t oldest = next_serial_ - live;
+  auto serial_of_slot = [&](std::uint32_t slot) {
+    return oldest + (slot + cap - oldest % cap) % cap;
+  };
+  transitions_ = 0;
+  for (std::size_t s = 0; s < live; ++s) {
+    const auto slot = static_cast<std::uint32_t>(s);
+    const std::uint8_t flags = flags_[slot];
+    if (flags != 0 && flags != kTransitionBit && flags != (kTransitionBit | kTerminalBit)) {
+      reader.fail("flags", "slot " + std::to_string(slot) + ": invalid value " +
+                               std::to_string(flags));
+    }
+    // Tails keep the link of an evicted record, or 0: in range, never followed.
+    const std::uint32_t next = next_[slot];
+    if (next >= live) {
+      reader.fail("next", "slot " + std::to_string(slot) + " links to slot " +
+                              std::to_string(next) + ", not a stored record");
+    }
+    if (!(flags & kTransitionBit)) continue;
+    ++transitions_;
+    // FIFO eviction relies on links pointing from older to newer records.
+    if (serial_of_slot(next) <= serial_of_slot(slot)) {
+      reader.fail("next", "slot " + std::to_string(slot) + " links back to slot " +
+                              std::to_string(next));
+    }
+  }
+
+  auto starts_pair = [&](std::uint32_t slot) {
+    return flags_[slot] == kTransitionBit && (flags_[next_[slot]] & kTransitionBit) != 0;
+  };
+  for (std::size_t pos = 0; pos < pair_starts_.size(); ++pos) {
+    const std::uint32_t slot = pair_starts_[pos];
+    if (slot >= live) {
+      reader.fail("pair_starts", "entry " + std::to_string(pos) + ": slot " +
+                                     std::to_string(slot) + " is not a stored record");
+    }
+    if (pair_pos_[slot] != kNoPair) {
+      reader.fail("pair_starts", "slot " + std::to_string(slot) + " listed twice");
+    }
+    if (!starts_pair(slot)) {
+      reader.fail("pair_starts", "slot " + std::to_string(slot) +
+                                     " is not a non-terminal transition with a stored successor");
+    }
+    pair_pos_[slot] = static_cast<std::uint32_t>(pos);
+  }
+  // Every such transition starts a pair (ingest() indexes each one), so the
+  // index must hold all of them.
+  std::size_t pair_starts = 0;
+  for (std::size_t s = 0; s < live; ++s) {
+    if (starts_pair(static_cast<std::uint32_t>(s))) ++pair_starts;
+  }
+  if (pair_starts != pair_starts_.size()) {
+    reader.fail("pair_starts", std::to_string(pair_starts_.size()) + " entries, but " +
+                                   std::to_string(pair_starts) + " stored pairs");
+  }
+}
+
+void ContinuousTransitionBuffer::check_loaded_sequence(const BinaryReader& reader,
+                                                       const SequenceState& state) const {
+  // ingest() sets every tracked state from an accepted chunk: at least one
+  // step, then its tail, both written.
+  if (state.next_step == 0) reader.fail("sequences.next_step", "0 (no step stored)");
+  if (state.tail_serial >= next_serial_) {
+    reader.fail("sequences.tail_serial", std::to_string(state.tail_serial) +
+                                             " not written yet (records written " +
+                                             std::to_string(next_serial_) + ")");
+  }
+  if (state.last_serial >= state.tail_serial) {
+    reader.fail("sequences.last_serial", std::to_string(state.last_serial) +
+                                             " not before its tail " +
+                                             std::to_string(state.tail_serial));
+  }
+  // Continuing turns the tail into a transition and the last step into a pair start.
+  if (survives(state.tail_serial, 0) && flags_[slot_of(state.tail_serial)] != 0) {
+    reader.fail("sequences.tail_serial",
+                std::to_string(state.tail_serial) + " is a transition, not a tail");
+  }
+  if (survives(state.last_serial, 0)) {
+    const std::uint32_t last = slot_of(state.last_serial);
+    if (!(flags_[last] & kTransitionBit) || next_[last] != slot_of(state.tail_serial)) {
+      reader.fail("sequences.last_serial", std::to_string(state.last_serial) +
+                                               " is not the transition into its tail");
+    }
+    if (state.open && (flags_[last] & kTerminalBit)) {
+      reader.fail("sequences.open", "episode open after a terminal step");
+    }
   }
 }
 

@@ -38,6 +38,10 @@
 /// (a buffer storing obs and next_obs separately needs 4*(2*obs_dim + act_dim
 /// + 2) = 448). Cold metadata (per-sequence state, counters) lives apart.
 ///
+/// Checkpoints: write() / read() save and restore the whole state, so that a
+/// restored buffer samples and continues its sequences exactly as the original
+/// would (format below, at write()).
+///
 /// Not thread-safe: one thread adds and samples (a DDS listener hands chunks
 /// over to that thread).
 
@@ -53,6 +57,9 @@
 #include "common/replay/transition_chunk.h"
 
 namespace mact::common {
+
+class BinaryReader;
+class BinaryWriter;
 
 /// Definition of a ContinuousTransitionBuffer; validate() throws
 /// common::ConfigError naming the field.
@@ -164,6 +171,31 @@ class ContinuousTransitionBuffer {
   const BufferCounters& counters() const { return counters_; }
   const ContinuousBufferConfig& config() const { return config_; }
 
+  /// Appends the whole state (config, ring contents of the live records, links, pair index,
+  /// per-sequence continuation state, counters) to `writer`, checksummed. Cost: live records only
+  /// (a buffer that has not wrapped writes only what it holds). Equal states give equal bytes.
+  ///
+  /// Format (version 1, little-endian), four sections, each closed by a u64 FNV-1a checksum
+  /// (BinaryWriter::checksum()):
+  ///   header:    char[8] "MACTBUF" + '\0', u32 version, i64 capacity, i32 obs_dim, i32 act_dim,
+  ///              i32 max_sequences
+  ///   state:     u64 records ever written (R), u64 pair count P, u64 sequence count S,
+  ///              16 x u64 counters (BufferCounters in declaration order)
+  ///   records:   the live records are ring slots [0, L), L = min(R, capacity) (slot = serial %
+  ///              capacity; R and capacity restore the serials): f32 obs[L][obs_dim],
+  ///              f32 action[L][act_dim], f32 reward[L], u32 next slot[L], u8 flags[L]
+  ///              (1 transition, 2 terminal), then u32 pair-start slots[P] in index order
+  ///   sequences: S x {u64 key (actor_id << 32 | agent_id), u32 incarnation, u64 episode_id,
+  ///              u32 next_step, u8 open, u64 tail serial, u64 last serial}, keys increasing
+  /// Size: 216 + L * (4 * (obs_dim + act_dim) + 9) + 4 P + 41 S bytes.
+  void write(BinaryWriter& writer) const;
+  /// Replaces this buffer's state with one written by write(). The stored capacity/obs_dim/
+  /// act_dim/max_sequences must equal this buffer's config; otherwise, or on corruption/
+  /// truncation/implausible values (links out of range, pair index inconsistent), throws
+  /// ConfigError naming the field, and *this is unchanged (read into temporaries, then swap).
+  /// Peak memory: a second ring (bytes_reserved()) while reading.
+  void read(BinaryReader& reader);
+
  private:
   struct ChunkView {
     std::uint32_t actor_id;
@@ -202,6 +234,10 @@ class ContinuousTransitionBuffer {
   void fill_row(TransitionBatch& out, int row, std::uint32_t slot) const;
   std::uint32_t random_transition_slot(common::Rng& rng) const;  // live records > 0
   SequenceState* track_new(std::uint64_t key);  // nullptr when full
+  // read(): checks the records just read and rebuilds transitions_ and pair_pos_.
+  void check_loaded_records(const BinaryReader& reader);
+  // read(): checks one sequence just read against the loaded records.
+  void check_loaded_sequence(const BinaryReader& reader, const SequenceState& state) const;
 
   ContinuousBufferConfig config_;
   std::int64_t capacity_;

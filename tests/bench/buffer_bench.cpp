@@ -1,14 +1,17 @@
 // Continuous-transition buffer: sampling and ingest throughput at the MACT
 // shapes (obs_dim 54, act_dim 2), batch 256. The buffer is filled the way the
 // DDS transitions topic feeds it: 10 agents, 200-step episodes, 50-step chunks.
-// Reports samples/s (items_per_second) and bytes per stored transition. See
+// Reports samples/s (items_per_second) and bytes per stored transition, and
+// the checkpoint round trip (BM_WriteRead, bytes/s). See
 // docs/BENCHMARKS.md ("Buffer").
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
 #include <random>
+#include <sstream>
 
+#include "common/nn/serialization.h"
 #include "common/replay/continuous_buffer.h"
 #include "common/replay/mixup.h"
 
@@ -154,6 +157,25 @@ void BM_AddChunk(benchmark::State& state) {
   state.counters["dropped"] = static_cast<double>(buffer.counters().dropped_total());
 }
 BENCHMARK(BM_AddChunk);
+
+// Checkpoint round trip of a full, wrapped 100k-record buffer through memory:
+// write() then read() into a second buffer (bytes/s counts the stream once).
+void BM_WriteRead(benchmark::State& state) {
+  const common::ContinuousTransitionBuffer& buffer = filled_buffer(100'000);
+  common::ContinuousTransitionBuffer restored(buffer.config());
+  std::size_t stream_bytes = 0;
+  for (auto _ : state) {
+    std::stringstream stream(std::ios::in | std::ios::out | std::ios::binary);
+    common::BinaryWriter writer(stream);
+    buffer.write(writer);
+    stream_bytes = static_cast<std::size_t>(stream.tellp());
+    common::BinaryReader reader(stream, "bench");
+    restored.read(reader);
+  }
+  state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(stream_bytes));
+  state.counters["MB_stream"] = static_cast<double>(stream_bytes) / 1e6;
+}
+BENCHMARK(BM_WriteRead)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mact::learner

@@ -1,14 +1,20 @@
 #include "common/replay/continuous_buffer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
+#include <numeric>
 #include <set>
+#include <sstream>
+#include <string>
 #include <tuple>
 #include <vector>
 
 #include <gtest/gtest.h>
 
+#include "common/nn/serialization.h"
 #include "common/util/config_error.h"
 
 namespace mact::common {
@@ -458,6 +464,409 @@ TEST(ContinuousBuffer, SequenceTableIsBounded) {
   // forgot sequences whose tails were evicted, or stopped tracking.
   EXPECT_LE(buffer.size(), 5);
   EXPECT_GT(buffer.counters().untracked_sequences, 0u);
+}
+
+// ---- checkpoints (write / read) --------------------------------------------
+
+std::string serialize(const ContinuousTransitionBuffer& buffer) {
+  std::ostringstream out(std::ios::binary);
+  BinaryWriter writer(out);
+  buffer.write(writer);
+  return out.str();
+}
+
+void restore(ContinuousTransitionBuffer& buffer, const std::string& bytes) {
+  std::istringstream in(bytes, std::ios::binary);
+  BinaryReader reader(in, "buffer.ckpt");
+  buffer.read(reader);
+}
+
+// The ConfigError message of restoring `bytes`, or "" if it succeeds.
+std::string restore_error(ContinuousTransitionBuffer& buffer, const std::string& bytes) {
+  try {
+    restore(buffer, bytes);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+std::vector<std::uint64_t> counter_values(const BufferCounters& c) {
+  std::vector<std::uint64_t> values{c.chunks_accepted, c.steps_accepted};
+  values.insert(values.end(), c.dropped.begin(), c.dropped.end());
+  values.insert(values.end(), {c.steps_dropped, c.segments_started, c.gaps, c.continuity_breaks,
+                               c.records_evicted, c.untracked_sequences, c.new_incarnations});
+  return values;
+}
+
+template <typename Matrix>
+bool same_bits(const Matrix& a, const Matrix& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), static_cast<std::size_t>(a.size()) * sizeof(float)) == 0;
+}
+
+void expect_same_batch(const TransitionBatch& a, const TransitionBatch& b) {
+  EXPECT_TRUE(same_bits(a.obs, b.obs));
+  EXPECT_TRUE(same_bits(a.action, b.action));
+  EXPECT_TRUE(same_bits(a.reward, b.reward));
+  EXPECT_TRUE(same_bits(a.next_obs, b.next_obs));
+  EXPECT_TRUE(same_bits(a.terminal, b.terminal));
+}
+
+// Same sizes, counters and bytes, and every sampler gives bit-identical
+// batches (and consumes the same random numbers) from equal-seeded RNGs.
+void expect_same_behaviour(const ContinuousTransitionBuffer& original,
+                           const ContinuousTransitionBuffer& restored, std::uint64_t seed) {
+  EXPECT_EQ(restored.size(), original.size());
+  EXPECT_EQ(restored.num_pairs(), original.num_pairs());
+  EXPECT_EQ(restored.num_segments(), original.num_segments());
+  EXPECT_EQ(restored.bytes_used(), original.bytes_used());
+  EXPECT_EQ(counter_values(restored.counters()), counter_values(original.counters()));
+  EXPECT_TRUE(serialize(restored) == serialize(original)) << "states differ";
+  if (original.size() == 0) return;
+  common::Rng rng_a(seed);
+  common::Rng rng_b(seed);
+  TransitionBatch a;
+  TransitionBatch b;
+  TransitionBatch a1;
+  TransitionBatch b1;
+  original.sample(256, rng_a, a);
+  restored.sample(256, rng_b, b);
+  expect_same_batch(a, b);
+  if (original.num_pairs() > 0) {
+    original.sample_pairs(256, rng_a, a, a1);
+    restored.sample_pairs(256, rng_b, b, b1);
+    expect_same_batch(a, b);
+    expect_same_batch(a1, b1);
+  }
+  original.sample_with_successor(256, rng_a, a, a1);
+  restored.sample_with_successor(256, rng_b, b, b1);
+  expect_same_batch(a, b);
+  expect_same_batch(a1, b1);
+  EXPECT_EQ(rng_a(), rng_b()) << "the samplers drew different amounts of randomness";
+}
+
+// 216 fixed bytes, then per live record obs, action, reward, link and flags,
+// 4 per pair start and 41 per tracked sequence (see write()).
+std::size_t expected_stream_bytes(std::size_t live, std::size_t pairs, std::size_t sequences) {
+  return 216 + live * (4 * (kObsDim + kActDim) + 9) + 4 * pairs + 41 * sequences;
+}
+
+// Offsets in a stream of a HandBuiltBuffer (72 records, 62 pairs, 3 sequences).
+constexpr std::size_t kHandBuiltLive = 72;
+constexpr std::size_t kStateBegin = 40;
+constexpr std::size_t kCountersBegin = kStateBegin + 24;
+constexpr std::size_t kRecordsBegin = 200;
+constexpr std::size_t kNextBegin = kRecordsBegin + kHandBuiltLive * 4 * (kObsDim + kActDim + 1);
+constexpr std::size_t kFlagsBegin = kNextBegin + kHandBuiltLive * 4;
+constexpr std::size_t kPairsBegin = kFlagsBegin + kHandBuiltLive;
+constexpr std::size_t kRecordsEnd = kPairsBegin + 62 * 4;
+constexpr std::size_t kSequencesBegin = kRecordsEnd + 8;
+constexpr std::size_t kSequencesEnd = kSequencesBegin + 3 * 41;
+
+// Recomputes the FNV-1a checksum of [begin, end) stored at `end`, so that a
+// hand-edited section passes the checksum and reaches the plausibility checks.
+void reseal(std::string& bytes, std::size_t begin, std::size_t end) {
+  std::uint64_t hash = 0xcbf29ce484222325ULL;
+  for (std::size_t i = begin; i < end; ++i) {
+    hash ^= static_cast<unsigned char>(bytes[i]);
+    hash *= 0x100000001b3ULL;
+  }
+  std::memcpy(bytes.data() + end, &hash, sizeof hash);
+}
+
+template <typename T>
+void poke(std::string& bytes, std::size_t offset, T value) {
+  std::memcpy(bytes.data() + offset, &value, sizeof value);
+}
+
+template <typename T>
+T peek(const std::string& bytes, std::size_t offset) {
+  T value;
+  std::memcpy(&value, bytes.data() + offset, sizeof value);
+  return value;
+}
+
+TEST_F(HandBuiltBuffer, RoundTripSamplesAndContinuesExactly) {
+  const std::string bytes = serialize(buffer_);
+  EXPECT_EQ(bytes.size(), expected_stream_bytes(72, 62, 3));
+  EXPECT_EQ(bytes.size(), kSequencesEnd + 8);
+  ContinuousTransitionBuffer restored(buffer_.config());
+  restore(restored, bytes);
+  expect_same_behaviour(buffer_, restored, 21);
+
+  // Agent (1, 1) is open at step 16: its next chunk continues the segment
+  // (3 pairs inside it and the one across the boundary 15 -> 16).
+  const TransitionChunk next = make_chunk(1, 1, 5, 16, 4);
+  ASSERT_EQ(buffer_.add_chunk(next), ChunkStatus::kAccepted);
+  ASSERT_EQ(restored.add_chunk(next), ChunkStatus::kAccepted);
+  EXPECT_EQ(restored.size(), 71);
+  EXPECT_EQ(restored.num_pairs(), 66);
+  EXPECT_EQ(restored.num_segments(), 5);
+  EXPECT_EQ(restored.counters().segments_started, 5u);
+  EXPECT_EQ(restored.counters().continuity_breaks, 0u);
+  // Ended episodes stay ended, a new one starts a segment, a new agent too.
+  for (const TransitionChunk& chunk :
+       {make_chunk(1, 0, 6, 5, 3), make_chunk(2, 0, 3, 21, 2), make_chunk(1, 0, 7, 0, 6),
+        make_chunk(1, 1, 5, 20, 5, true), make_chunk(3, 4, 0, 0, 3)}) {
+    EXPECT_EQ(restored.add_chunk(chunk), buffer_.add_chunk(chunk));
+  }
+  add_steps(restored, 2, 0, 4, 0, 3, false);
+  add_steps(buffer_, 2, 0, 4, 0, 3, false);
+  EXPECT_EQ(restored.counters().dropped[static_cast<std::size_t>(ChunkStatus::kOutOfOrder)], 2u);
+  expect_same_behaviour(buffer_, restored, 22);
+}
+
+// Random interleaved chunks of six agents with lost chunks and episode ends.
+class ChunkStream {
+ public:
+  explicit ChunkStream(std::uint64_t seed) : rng_(seed), episode_(6, 0), next_step_(6, 0) {}
+
+  TransitionChunk next() {
+    const int agent = std::uniform_int_distribution<int>(0, 5)(rng_);
+    const auto a = static_cast<std::size_t>(agent);
+    const int steps = std::uniform_int_distribution<int>(1, 7)(rng_);
+    const int event = std::uniform_int_distribution<int>(0, 9)(rng_);
+    if (event == 0) next_step_[a] += 3;  // a lost chunk
+    TransitionChunk chunk = make_chunk(0, static_cast<std::uint32_t>(agent), episode_[a],
+                                       next_step_[a], steps, event == 1, event == 2);
+    next_step_[a] += static_cast<std::uint32_t>(steps);
+    if (event == 1 || event == 2) {
+      ++episode_[a];
+      next_step_[a] = 0;
+    }
+    return chunk;
+  }
+
+ private:
+  common::Rng rng_;
+  std::vector<std::uint64_t> episode_;
+  std::vector<std::uint32_t> next_step_;
+};
+
+TEST(ContinuousBuffer, RoundTripOfAWrappedBufferContinuesIdentically) {
+  ContinuousTransitionBuffer original(small_config(97));
+  ChunkStream stream(12);
+  for (int i = 0; i < 1000; ++i) {
+    ASSERT_EQ(original.add_chunk(stream.next()), ChunkStatus::kAccepted);
+  }
+  ASSERT_GT(original.counters().records_evicted, 1000u) << "the ring must have wrapped";
+  const std::string bytes = serialize(original);
+  EXPECT_EQ(bytes.size(),
+            expected_stream_bytes(97, static_cast<std::size_t>(original.num_pairs()), 6));
+
+  ContinuousTransitionBuffer restored(original.config());
+  restore(restored, bytes);
+  expect_same_behaviour(original, restored, 31);
+  // Feeding both the same chunks keeps them identical through further
+  // eviction; most chunks continue a segment begun before the checkpoint or after.
+  const std::uint64_t segments_before = restored.counters().segments_started;
+  for (int i = 0; i < 1000; ++i) {
+    const TransitionChunk chunk = stream.next();
+    ASSERT_EQ(restored.add_chunk(chunk), original.add_chunk(chunk));
+    if (i < 5 || i % 100 == 0) {
+      expect_same_behaviour(original, restored, 100 + static_cast<std::uint64_t>(i));
+      if (HasFailure()) return;
+    }
+  }
+  EXPECT_LT(restored.counters().segments_started - segments_before, 500u);
+  expect_same_behaviour(original, restored, 32);
+}
+
+TEST(ContinuousBuffer, ReadReplacesALargerState) {
+  ContinuousTransitionBuffer source(small_config(1000));
+  ASSERT_EQ(source.add_chunk(make_chunk(0, 0, 0, 0, 10)), ChunkStatus::kAccepted);
+  ContinuousTransitionBuffer target(small_config(1000));
+  add_steps(target, 9, 9, 0, 0, 499, false);  // 501 records, (9, 9) open at step 500
+  restore(target, serialize(source));
+  expect_same_behaviour(source, target, 41);
+  // Records past the restored ones behave as never written; (9, 9) is unknown now.
+  for (const TransitionChunk& chunk : {make_chunk(0, 0, 0, 10, 20), make_chunk(9, 9, 0, 500, 5)}) {
+    ASSERT_EQ(target.add_chunk(chunk), ChunkStatus::kAccepted);
+    ASSERT_EQ(source.add_chunk(chunk), ChunkStatus::kAccepted);
+  }
+  EXPECT_EQ(target.num_segments(), 2);
+  EXPECT_EQ(target.num_pairs(), 29 + 4);
+  expect_same_behaviour(source, target, 42);
+
+  // An empty buffer's state empties it.
+  const ContinuousTransitionBuffer empty(small_config(1000));
+  EXPECT_EQ(serialize(empty).size(), expected_stream_bytes(0, 0, 0));
+  restore(target, serialize(empty));
+  EXPECT_EQ(target.size(), 0);
+  EXPECT_EQ(target.num_pairs(), 0);
+  expect_same_behaviour(empty, target, 43);
+}
+
+TEST(ContinuousBuffer, UnwrappedBufferWritesOnlyWhatItHolds) {
+  ContinuousTransitionBuffer buffer(small_config(100'000));
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 0, 0, 0, 10)), ChunkStatus::kAccepted);
+  ASSERT_EQ(buffer.add_chunk(make_chunk(0, 1, 0, 0, 5, true)), ChunkStatus::kAccepted);
+  // 11 + 6 records, 9 + 4 pairs, 2 sequences; not 100'000 records.
+  EXPECT_EQ(serialize(buffer).size(), expected_stream_bytes(17, 13, 2));
+  EXPECT_EQ(serialize(buffer).size(), 911u);
+}
+
+TEST(ContinuousBuffer, WriteIsDeterministicWhateverTheSequenceTableOrder) {
+  // 300 sequences created in a shuffled order: the restored copy inserts them
+  // by key, so its hash table iterates in another order than the original's.
+  std::vector<std::uint32_t> agents(300);
+  std::iota(agents.begin(), agents.end(), 0u);
+  common::Rng rng(5);
+  std::shuffle(agents.begin(), agents.end(), rng);
+  ContinuousTransitionBuffer original(small_config(5000));
+  ContinuousTransitionBuffer twin(small_config(5000));
+  for (const std::uint32_t agent : agents) {
+    ASSERT_EQ(original.add_chunk(make_chunk(agent % 7, agent, 0, 0, 3)), ChunkStatus::kAccepted);
+    ASSERT_EQ(twin.add_chunk(make_chunk(agent % 7, agent, 0, 0, 3)), ChunkStatus::kAccepted);
+  }
+  const std::string bytes = serialize(original);
+  EXPECT_TRUE(serialize(original) == bytes) << "two writes of one buffer differ";
+  EXPECT_TRUE(serialize(twin) == bytes) << "equal buffers wrote different bytes";
+  ContinuousTransitionBuffer restored(small_config(5000));
+  restore(restored, bytes);
+  EXPECT_TRUE(serialize(restored) == bytes) << "the restored copy wrote different bytes";
+  EXPECT_EQ(bytes.size(), expected_stream_bytes(1200, 600, 300));
+}
+
+TEST_F(HandBuiltBuffer, TruncatedStreamIsRefusedAndLeavesTheBufferUnchanged) {
+  const std::string bytes = serialize(buffer_);
+  ContinuousTransitionBuffer target(buffer_.config());
+  add_steps(target, 7, 0, 0, 0, 29, false);
+  const std::string before = serialize(target);
+  for (std::size_t length = 0; length < bytes.size(); ++length) {
+    const std::string error = restore_error(target, bytes.substr(0, length));
+    ASSERT_NE(error.find("truncated"), std::string::npos) << "length " << length << ": " << error;
+    ASSERT_TRUE(serialize(target) == before) << "a refused stream changed the buffer";
+  }
+  EXPECT_EQ(target.size(), 30);
+}
+
+TEST_F(HandBuiltBuffer, FlippedByteIsRefusedAndLeavesTheBufferUnchanged) {
+  const std::string bytes = serialize(buffer_);
+  ContinuousTransitionBuffer target(buffer_.config());
+  add_steps(target, 7, 0, 0, 0, 29, false);
+  const std::string before = serialize(target);
+  for (std::size_t at = 0; at < bytes.size(); ++at) {
+    std::string corrupted = bytes;
+    corrupted[at] = static_cast<char>(corrupted[at] ^ 0xff);
+    const std::string error = restore_error(target, corrupted);
+    ASSERT_FALSE(error.empty()) << "byte " << at << " flipped but accepted";
+    // Past the magic and the version, every section is checked by its checksum first.
+    if (at >= 12) {
+      ASSERT_NE(error.find("checksum"), std::string::npos) << at << ": " << error;
+    }
+    ASSERT_TRUE(serialize(target) == before) << "a refused stream changed the buffer";
+  }
+  std::string network = bytes;
+  std::memcpy(network.data(), "MACTMLP", 8);
+  EXPECT_EQ(restore_error(target, network),
+            "buffer.ckpt: magic: not a continuous replay buffer checkpoint");
+}
+
+TEST(ContinuousBuffer, ConfigMismatchIsRefusedNamingTheField) {
+  ContinuousTransitionBuffer source(small_config(1000));
+  ASSERT_EQ(source.add_chunk(make_chunk(0, 0, 0, 0, 10)), ChunkStatus::kAccepted);
+  const std::string bytes = serialize(source);
+  ContinuousBufferConfig other_capacity = small_config(999);
+  ContinuousBufferConfig other_obs = small_config(1000);
+  other_obs.obs_dim = kObsDim + 1;
+  ContinuousBufferConfig other_act = small_config(1000);
+  other_act.act_dim = kActDim + 1;
+  ContinuousBufferConfig other_sequences = small_config(1000);
+  other_sequences.max_sequences = 100;
+  const std::vector<std::pair<ContinuousBufferConfig, std::string>> cases{
+      {other_capacity, "buffer.ckpt: capacity: 1000, this buffer has 999"},
+      {other_obs, "buffer.ckpt: obs_dim: 4, this buffer has 5"},
+      {other_act, "buffer.ckpt: act_dim: 2, this buffer has 3"},
+      {other_sequences, "buffer.ckpt: max_sequences: 65536, this buffer has 100"}};
+  for (const auto& [config, message] : cases) {
+    ContinuousTransitionBuffer target(config);
+    const std::string before = serialize(target);
+    EXPECT_EQ(restore_error(target, bytes), message);
+    EXPECT_TRUE(serialize(target) == before);
+    EXPECT_EQ(target.size(), 0);
+  }
+}
+
+TEST_F(HandBuiltBuffer, ImplausibleContentWithAValidChecksumIsRefused) {
+  const std::string bytes = serialize(buffer_);
+  ASSERT_EQ(bytes.size(), kSequencesEnd + 8);
+  ContinuousTransitionBuffer target(buffer_.config());
+  {
+    // Resealing an unchanged stream changes nothing: the edits below are what fails.
+    std::string same = bytes;
+    reseal(same, kRecordsBegin, kRecordsEnd);
+    reseal(same, kSequencesBegin, kSequencesEnd);
+    ASSERT_TRUE(same == bytes);
+  }
+  // Records 0..9 are steps 0..9 of (1, 0) and record 10 its tail; find a terminal step.
+  std::size_t terminal_slot = kHandBuiltLive;
+  for (std::size_t slot = 0; slot < kHandBuiltLive; ++slot) {
+    if (peek<std::uint8_t>(bytes, kFlagsBegin + slot) == 3) terminal_slot = slot;
+  }
+  ASSERT_LT(terminal_slot, kHandBuiltLive);
+  ASSERT_EQ(peek<std::uint32_t>(bytes, kNextBegin + 4), 2u);
+  ASSERT_EQ(peek<std::uint8_t>(bytes, kFlagsBegin + 29), 0) << "record 29 is not a tail";
+  ASSERT_EQ(peek<std::uint8_t>(bytes, kFlagsBegin + 30), 1);
+  ASSERT_EQ(peek<std::uint64_t>(bytes, kSequencesBegin + 25), 49u) << "tail of (1, 0)";
+  ASSERT_EQ(peek<std::uint64_t>(bytes, kSequencesBegin + 33), 48u) << "last step of (1, 0)";
+
+  struct Edit {
+    std::string expected;  // in the error message
+    std::size_t section_begin;
+    std::size_t section_end;
+    std::function<void(std::string&)> apply;
+  };
+  const std::vector<Edit> edits{
+      {"counters: records_evicted", kStateBegin, kRecordsBegin - 8,
+       [](std::string& b) { poke<std::uint64_t>(b, kCountersBegin + 13 * 8, 5); }},
+      {"obs: contains non-finite", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke(b, kRecordsBegin, std::numeric_limits<float>::quiet_NaN()); }},
+      {"next: slot 0 links to slot 1000", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke<std::uint32_t>(b, kNextBegin, 1000); }},
+      {"next: slot 1 links back to slot 0", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke<std::uint32_t>(b, kNextBegin + 4, 0); }},
+      {"flags: slot 0: invalid value 2", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke<std::uint8_t>(b, kFlagsBegin, 2); }},
+      // Record 29 (the tail of (1, 0) before its gap) linked into record 30 as a
+      // transition: the pairs 28 -> 29 and 29 -> 30 exist but are not indexed.
+      {"pair_starts: 62 entries, but 64 stored pairs", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) {
+         poke<std::uint8_t>(b, kFlagsBegin + 29, 1);
+         poke<std::uint32_t>(b, kNextBegin + 29 * 4, 30);
+       }},
+      {"listed twice", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke(b, kPairsBegin + 4, peek<std::uint32_t>(b, kPairsBegin)); }},
+      {"pair_starts: slot " + std::to_string(terminal_slot) + " is not a non-terminal",
+       kRecordsBegin, kRecordsEnd,
+       [&](std::string& b) { poke(b, kPairsBegin, static_cast<std::uint32_t>(terminal_slot)); }},
+      {"pair_starts: entry 0: slot 72 is not a stored record", kRecordsBegin, kRecordsEnd,
+       [](std::string& b) { poke<std::uint32_t>(b, kPairsBegin, 72); }},
+      {"sequences.key: not strictly increasing", kSequencesBegin, kSequencesEnd,
+       [](std::string& b) {
+         poke(b, kSequencesBegin + 41, peek<std::uint64_t>(b, kSequencesBegin));
+       }},
+      {"sequences.open: invalid value 7", kSequencesBegin, kSequencesEnd,
+       [](std::string& b) { poke<std::uint8_t>(b, kSequencesBegin + 24, 7); }},
+      {"sequences.tail_serial: 1000000 not written yet", kSequencesBegin, kSequencesEnd,
+       [](std::string& b) { poke<std::uint64_t>(b, kSequencesBegin + 25, 1'000'000); }},
+      // (1, 0): last step at record 48, tail 49; record 50 is a step of actor 2.
+      {"sequences.tail_serial: 50 is a transition, not a tail", kSequencesBegin, kSequencesEnd,
+       [](std::string& b) { poke<std::uint64_t>(b, kSequencesBegin + 25, 50); }},
+      {"sequences.last_serial: 0 is not the transition into its tail", kSequencesBegin,
+       kSequencesEnd,
+       [](std::string& b) { poke<std::uint64_t>(b, kSequencesBegin + 33, 0); }},
+  };
+  for (const Edit& edit : edits) {
+    std::string edited = bytes;
+    edit.apply(edited);
+    reseal(edited, edit.section_begin, edit.section_end);
+    const std::string error = restore_error(target, edited);
+    EXPECT_NE(error.find(edit.expected), std::string::npos)
+        << "expected '" << edit.expected << "', got '" << error << "'";
+    EXPECT_EQ(target.size(), 0) << "a refused stream changed the buffer";
+  }
 }
 
 }  // namespace
