@@ -17,3 +17,11 @@ target_link_libraries(mact_actor PUBLIC mact::sim mact::nn mact::replay PRIVATE 
 # evaluation protocol; comparison tables and trajectory plots.
 add_executable(mact_evaluate evaluate_main.cpp)
 target_link_libraries(mact_evaluate PRIVATE mact::actor mact::baselines CLI11::CLI11 mact_warnings)
+
+# The actor process: Rollout + DDS (actor_service.cpp is its adapter).
+add_library(mact_actor_service actor_service.cpp)
+add_library(mact::actor_service ALIAS mact_actor_service)
+target_link_libraries(mact_actor_service PUBLIC mact::actor mact::dds_messages spdlog::spdlog PRIVATE mact_warnings)
+add_executable(mact_actor_process actor_main.cpp)
+set_target_properties(mact_actor_process PROPERTIES OUTPUT_NAME mact_actor)
+target_link_libraries(mact_actor_process PRIVATE mact::actor_service CLI11::CLI11 mact_warnings)

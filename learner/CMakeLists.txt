@@ -17,7 +17,7 @@ add_library(mact_local_trainer
   learning_curve.cpp
 )
 add_library(mact::local_trainer ALIAS mact_local_trainer)
-target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor
+target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor mact::dds_messages
   mact::sim spdlog::spdlog PRIVATE mact_warnings)
 
 add_executable(mact_train train_main.cpp)
@@ -34,3 +34,12 @@ target_include_directories(mact_ppo PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mact_ppo PUBLIC mact::local_trainer mact::actor mact::sim mact::nn mact::util
   spdlog::spdlog PRIVATE mact_warnings)
 target_link_libraries(mact_train PRIVATE mact::ppo)
+
+# The learner process: LearnerCore + RateLimiter + DDS (learner_service.cpp is its adapter).
+add_library(mact_learner_service learner_service.cpp rate_limiter.cpp)
+add_library(mact::learner_service ALIAS mact_learner_service)
+target_link_libraries(mact_learner_service PUBLIC mact::local_trainer mact::dds_messages spdlog::spdlog
+  PRIVATE mact_warnings)
+add_executable(mact_learner_process learner_main.cpp)
+set_target_properties(mact_learner_process PROPERTIES OUTPUT_NAME mact_learner)
+target_link_libraries(mact_learner_process PRIVATE mact::learner_service CLI11::CLI11 mact_warnings)

@@ -1,5 +1,7 @@
 #include "learner/learning_curve.h"
 
+#include <filesystem>
+
 #include <spdlog/spdlog.h>
 
 #include "common/util/config_error.h"
@@ -29,8 +31,11 @@ void TrainingEpisodeCounter::flush_into(CurvePoint& point) {
   successes = 0;
 }
 
-CurveWriter::CurveWriter(const std::string& path) : file_(path) {
+CurveWriter::CurveWriter(const std::string& path, bool append) {
+  const bool had_rows = append && std::filesystem::exists(path) && std::filesystem::file_size(path) > 0;
+  file_.open(path, append ? std::ios::app : std::ios::trunc);
   if (!file_) throw common::ConfigError(path + ": cannot open for writing");
+  if (had_rows) return;
   file_ << "env_steps,wall_seconds,updates,eval_return,success_rate,danger_rate,collisions,"
            "extra_distance,extra_steps,arrived_share,beta,energy,alpha,train_success_rate,"
            "train_episodes\n";

@@ -49,7 +49,8 @@ struct TrainingEpisodeCounter {
 class CurveWriter {
  public:
   /// Throws ConfigError naming the file when it cannot be opened.
-  explicit CurveWriter(const std::string& path);
+  /// append: keep the rows of an existing file (a resumed run).
+  explicit CurveWriter(const std::string& path, bool append = false);
   void write(const CurvePoint& point);
 
  private:

@@ -43,6 +43,7 @@ void TrainerConfig::validate() const {
   mixup.validate();
   energy.validate();
   beta_solver.validate();
+  service.validate();
 }
 
 TrainerConfig load_trainer_config(const std::string& path) {
@@ -103,6 +104,7 @@ TrainerConfig load_trainer_config(const std::string& path) {
   beta.read("max_log_step", config.beta_solver.max_log_step);
   beta.finish();
 
+  config.service = common::dds::read_service_config(reader);
   reader.finish();
   config.scenario = common::load_scenario_config(config.scenario_path);
   config.validate();

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "common/dds/service_config.h"
 #include "common/sim/scenario_config.h"
 #include "discriminator/beta_solver.h"
 #include "discriminator/energy_model.h"
@@ -73,6 +74,9 @@ struct TrainerConfig {
   common::MixupConfig mixup;
   discriminator::EnergyModelConfig energy;
   discriminator::BetaSolverConfig beta_solver;
+  /// The distributed service's settings (mact_actor, mact_learner,
+  /// mact_discriminator); the in-process trainer ignores them.
+  common::dds::ServiceConfig service;
 
   /// Throws ConfigError naming the first bad field.
   void validate() const;

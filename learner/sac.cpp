@@ -259,7 +259,19 @@ double Sac::gemm_flops_per_update(int obs_dim, int act_dim, const std::vector<in
 }
 
 void Sac::save_checkpoint(const std::string& path) const {
-  common::write_file_atomically(path, [&](common::BinaryWriter& writer) {
+  common::write_file_atomically(path, [&](common::BinaryWriter& writer) { write_checkpoint(writer); });
+}
+
+void Sac::load_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open SAC checkpoint");
+  common::BinaryReader reader(in, path);
+  read_checkpoint(reader);
+  reader.expect_end();
+}
+
+void Sac::write_checkpoint(common::BinaryWriter& writer) const {
+  {
     common::write_checkpoint_header(writer, kSacMagic, kSacFormatVersion, obs_dim_, act_dim_);
     writer.u32(static_cast<std::uint32_t>(config_.hidden_sizes.size()));
     for (const int h : config_.hidden_sizes) writer.i32(h);
@@ -279,13 +291,10 @@ void Sac::save_checkpoint(const std::string& path) const {
     common::write_adam_state(writer, q2_adam_);
     common::write_adam_state(writer, alpha_adam_);
     writer.checksum();
-  });
+  }
 }
 
-void Sac::load_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open SAC checkpoint");
-  common::BinaryReader reader(in, path);
+void Sac::read_checkpoint(common::BinaryReader& reader) {
   common::read_checkpoint_header(reader, kSacMagic, kSacFormatVersion, obs_dim_, act_dim_, "SAC");
   const std::uint32_t hidden_count = reader.u32("hidden_sizes");
   if (hidden_count != config_.hidden_sizes.size()) {
@@ -323,7 +332,6 @@ void Sac::load_checkpoint(const std::string& path) {
   common::AdamState q2_adam = common::read_adam_state(reader, q[1].num_parameters(), "adam_critic_2");
   common::AdamState alpha_adam = common::read_adam_state(reader, 1, "adam_alpha");
   reader.checksum("optimiser_checksum");
-  reader.expect_end();
 
   // Everything validated: commit.
   actor_ = std::move(actor);

@@ -97,6 +97,10 @@ class Sac {
   /// Sac's obs_dim, act_dim, hidden sizes and obs_spec_hash; otherwise, or if it
   /// is corrupt, throws ConfigError naming the file, and *this is unchanged.
   void load_checkpoint(const std::string& path);
+  /// The same record inside a larger file (the learner service's checkpoint).
+  void write_checkpoint(common::BinaryWriter& writer) const;
+  /// Reads a record written by write_checkpoint (same checks; no end-of-file check).
+  void read_checkpoint(common::BinaryReader& reader);
 
   /// Floating-point operations of the matrix products in one update() at
   /// `batch` (2 per multiply-add). With F(net) = sum_l n_l n_{l+1} (multiply-

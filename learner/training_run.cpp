@@ -17,8 +17,8 @@ const std::string& made(const std::string& output_dir) {
 }  // namespace
 
 TrainingRun::TrainingRun(const std::string& output_dir, int eval_episodes, std::uint64_t seed,
-                         int num_arenas, double progress_seconds)
-    : curve_(made(output_dir) + "/curve.csv"),
+                         int num_arenas, double progress_seconds, bool append_curve)
+    : curve_(made(output_dir) + "/curve.csv", append_curve),
       start_(Clock::now()),
       eval_seeds_(actor::evaluation_seeds(eval_episodes)),
       seed_(seed),

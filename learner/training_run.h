@@ -21,8 +21,9 @@ class TrainingRun {
  public:
   /// Creates `output_dir` and its curve.csv (throws ConfigError when it cannot)
   /// and starts the clock. `seed` is the run seed; `num_arenas` > 0.
+  /// `append_curve`: keep the rows of an existing curve.csv (a resumed learner).
   TrainingRun(const std::string& output_dir, int eval_episodes, std::uint64_t seed, int num_arenas,
-              double progress_seconds);
+              double progress_seconds, bool append_curve = false);
 
   /// Wall seconds since construction.
   double seconds() const;

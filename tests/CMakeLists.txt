@@ -22,6 +22,7 @@ endfunction()
 
 add_subdirectory(common)
 add_subdirectory(learner)
+add_subdirectory(actor)
 add_subdirectory(discriminator)
 add_subdirectory(bench)
 add_subdirectory(interop)

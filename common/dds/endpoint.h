@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -29,6 +30,7 @@
 
 #include "common/dds/dds_error.h"
 #include "common/dds/participant.h"
+#include "common/dds/topics.h"
 
 namespace mact::common::dds {
 namespace detail {
@@ -170,6 +172,34 @@ class Reader {
  private:
   Participant& participant_;
   eprosima::fastdds::dds::DataReader* reader_;
+};
+
+/// A writer on "<prefix><name>" and, when `ros2_names` is set, a second one on
+/// the ROS 2 name ("rt/<prefix><name>", type "<module>::msg::dds_::<Type>_")
+/// with the same QoS, so ROS 2 tools can read the topic too.
+template <typename PubSubType>
+class TopicWriter {
+ public:
+  using Sample = typename PubSubType::type;
+  TopicWriter(Participant& participant, std::string_view prefix, std::string_view name,
+              std::string_view qos_profile, bool ros2_names)
+      : plain_(participant, topic_name(prefix, name), qos_profile) {
+    if (ros2_names) {
+      ros2_ = std::make_unique<Writer<PubSubType>>(participant, ros2_topic_name(prefix, name), qos_profile,
+                                                   ros2_type_name(type_name_of<PubSubType>()));
+    }
+  }
+  /// Writes to both; the result is the plain writer's.
+  bool write(const Sample& sample) {
+    const bool written = plain_.write(sample);
+    if (ros2_) ros2_->write(sample);
+    return written;
+  }
+  Writer<PubSubType>& plain() { return plain_; }
+
+ private:
+  Writer<PubSubType> plain_;
+  std::unique_ptr<Writer<PubSubType>> ros2_;
 };
 
 }  // namespace mact::common::dds

@@ -40,27 +40,37 @@
           <transport_id>mact_shm</transport_id>
           <transport_id>mact_udp</transport_id>
         </userTransports>
+        <builtin>
+          <!-- A killed process is unmatched within ~3 s (default 20 s). -->
+          <discovery_config>
+            <leaseDuration><sec>3</sec><nanosec>0</nanosec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec><nanosec>0</nanosec></leaseAnnouncement>
+          </discovery_config>
+        </builtin>
       </rtps>
     </participant>
 
-    <!-- mact/transitions: reliable, keep-last with a bounded history (a slow learner loses the oldest
-         chunks instead of stalling the actors), short heartbeat so losses are repaired quickly. -->
+    <!-- mact/transitions: reliable, keep-all with bounded resources: nothing is ever dropped. When the
+         learner stops taking chunks (its rate limiter) its reader history fills, the writer's history
+         fills behind it and write() fails at once (max_blocking_time 0): the actor keeps the chunk in
+         its bounded pending queue, steps on while there is room and then waits (backpressure,
+         docs/CLUSTER.md). Short heartbeat so losses are repaired quickly. -->
     <data_writer profile_name="mact_transitions_writer">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>256</depth></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
-        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>100000000</nanosec></max_blocking_time></reliability>
+        <reliability><kind>RELIABLE</kind><max_blocking_time><sec>0</sec><nanosec>0</nanosec></max_blocking_time></reliability>
       </qos>
-      <times><heartbeatPeriod><sec>0</sec><nanosec>50000000</nanosec></heartbeatPeriod></times>
+      <times><heartbeatPeriod><sec>0</sec><nanosec>20000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_writer>
     <data_reader profile_name="mact_transitions_reader">
       <topic>
-        <historyQos><kind>KEEP_LAST</kind><depth>1024</depth></historyQos>
-        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1</max_instances><max_samples_per_instance>1024</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <historyQos><kind>KEEP_ALL</kind></historyQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>

@@ -9,3 +9,7 @@ mact_add_test(NAME learner_ppo_test SOURCES ppo_test.cpp LIBS mact::ppo LABEL un
 # PPO trainer end to end on 2 agents (label learning; ~3 s measured)
 mact_add_test(NAME learner_ppo_learns_test SOURCES ppo_learns_test.cpp
   LIBS mact::ppo LABEL learning TIMEOUT 600)
+# The learner step and the service's rate limiter (unit)
+mact_add_test(NAME learner_core_test SOURCES learner_core_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
+mact_add_test(NAME learner_rate_limiter_test SOURCES rate_limiter_test.cpp LIBS mact::learner_service
+  LABEL unit TIMEOUT 60)

@@ -16,3 +16,6 @@ add_test(NAME dds_roundtrip_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_isolated.sh $<TARGET_FILE:dds_roundtrip_test>)
 set_tests_properties(dds_roundtrip_test PROPERTIES LABELS integration TIMEOUT 120
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# Unit: the wire <-> core conversions of the process adapters (no DDS traffic).
+mact_add_test(NAME dds_messages_test SOURCES messages_test.cpp LIBS mact::dds_messages LABEL unit TIMEOUT 60)

@@ -514,10 +514,12 @@ TEST_F(DdsRoundtrip, ProfilesGiveTheDesignedQos) {
     QosProfiles profiles;
     fdds::ReliabilityQosPolicyKind reliability;
     fdds::DurabilityQosPolicyKind durability;
-    std::int32_t writer_depth;
+    std::int32_t writer_depth;  ///< 0: keep-all (the history holds max_samples)
+    std::int32_t max_samples = 0;  ///< writer resource limit where keep-all
   };
   const std::vector<Expected> table = {
-      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 256},
+      // Keep-all: nothing dropped, a full history blocks the writer (backpressure).
+      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 64},
       {kPolicyQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kBetaQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kEpisodesQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 256},
@@ -536,6 +538,12 @@ TEST_F(DdsRoundtrip, ProfilesGiveTheDesignedQos) {
     EXPECT_EQ(reader_qos.reliability().kind, row.reliability) << row.profiles.reader;
     EXPECT_EQ(writer_qos.durability().kind, row.durability) << row.profiles.writer;
     EXPECT_EQ(reader_qos.durability().kind, row.durability) << row.profiles.reader;
+    if (row.writer_depth == 0) {
+      EXPECT_EQ(writer_qos.history().kind, fdds::KEEP_ALL_HISTORY_QOS) << row.profiles.writer;
+      EXPECT_EQ(reader_qos.history().kind, fdds::KEEP_ALL_HISTORY_QOS) << row.profiles.reader;
+      EXPECT_EQ(writer_qos.resource_limits().max_samples, row.max_samples) << row.profiles.writer;
+      continue;
+    }
     EXPECT_EQ(writer_qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS) << row.profiles.writer;
     EXPECT_EQ(writer_qos.history().depth, row.writer_depth) << row.profiles.writer;
     EXPECT_EQ(reader_qos.history().kind, fdds::KEEP_LAST_HISTORY_QOS) << row.profiles.reader;

@@ -1,0 +1,251 @@
+#include "actor/actor_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <ctime>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include "common/dds/endpoint.h"
+#include "common/dds/messages.h"
+#include "common/dds/participant.h"
+#include "common/dds/topics.h"
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+#include "idl/episodePubSubTypes.h"
+#include "idl/policyPubSubTypes.h"
+#include "idl/statsPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
+
+namespace mact::actor {
+
+namespace {
+// Chunks held while the learner cannot take them, before stepping waits:
+// three bursts of 40 chunks (a 4-arena actor of 10 agents ends 40 chunks in one step), ~1.4 MB.
+constexpr std::size_t kMaxPendingChunks = 128;
+}  // namespace
+
+void ActorServiceConfig::validate() const {
+  scenario.validate();
+  rollout.validate();
+  service.validate();
+  common::require(warmup_env_steps >= 0, "actor", "warmup_env_steps", static_cast<double>(warmup_env_steps),
+                  ">= 0");
+  common::require(max_env_steps >= 0, "actor", "max_env_steps", static_cast<double>(max_env_steps), ">= 0");
+}
+
+ActorServiceConfig load_actor_config(const std::string& path) {
+  ActorServiceConfig config;
+  const YAML::Node root = common::load_yaml_file(path);
+  common::FieldReader reader(root, path);
+  reader.read("scenario", config.scenario_path);
+  std::string arrival_mode = "continue";
+  reader.read("train_arrival_mode", arrival_mode);
+  reader.read("seed", config.base_seed);
+  reader.read("num_arenas", config.rollout.num_arenas);
+  reader.read("warmup_env_steps", config.warmup_env_steps);
+  config.service = common::dds::read_service_config(reader);
+  common::dds::mark_trainer_keys(reader);
+  reader.finish();
+  config.scenario = common::load_scenario_config(config.scenario_path);
+  config.scenario.episode.arrival_mode = common::parse_arrival_mode(arrival_mode, path + ".train_arrival_mode");
+  config.rollout.chunk_length = config.service.chunk_length;
+  config.validate();
+  return config;
+}
+
+std::uint32_t clock_incarnation() {
+  constexpr std::int64_t k20260101 = 1767225600;  // seconds since the Unix epoch
+  const auto tenths = std::chrono::duration_cast<std::chrono::milliseconds>(
+                          std::chrono::system_clock::now().time_since_epoch())
+                          .count() / 100 - k20260101 * 10;
+  return static_cast<std::uint32_t>(tenths > 0 ? tenths : 1);
+}
+
+ActorService::ActorService(const ActorServiceConfig& config) : config_(config) { config_.validate(); }
+ActorService::~ActorService() = default;
+
+void ActorService::run() {
+  namespace dds = common::dds;
+  using Clock = std::chrono::steady_clock;
+  const dds::ServiceConfig& sc = config_.service;
+  RolloutConfig rollout_config = config_.rollout;
+  rollout_config.seed = common::derive_seed(common::derive_seed(config_.base_seed, 1000 + rollout_config.actor_id),
+                                            rollout_config.incarnation);
+  Rollout rollout(config_.scenario, rollout_config);
+  common::Rng rng(common::derive_seed(rollout_config.seed, 7));
+
+  dds::Participant participant(sc.domain);
+  dds::Writer<mact::msg::TransitionChunkPubSubType> chunk_writer(
+      participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.writer);
+  dds::TopicWriter<mact::msg::EpisodePubSubType> episode_writer(participant, sc.topic_prefix, dds::kEpisodesTopic,
+                                                                 dds::kEpisodesQos.writer, sc.ros2_names);
+  dds::TopicWriter<mact::msg::ActorStatsPubSubType> stats_writer(participant, sc.topic_prefix, dds::kActorStatsTopic,
+                                                                   dds::kStatsQos.writer, sc.ros2_names);
+  dds::Reader<mact::msg::PolicyPubSubType> policy_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kPolicyTopic), dds::kPolicyQos.reader);
+
+  spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}",
+               rollout_config.actor_id, rollout_config.incarnation, rollout.num_arenas(), rollout.agents_per_arena(),
+               rollout_config.chunk_length, sc.domain);
+
+  std::optional<common::GaussianPolicy> policy;
+  std::uint64_t newest_seen = 0;
+  mact::msg::Policy policy_msg;
+  mact::msg::Episode episode_msg;
+  mact::msg::ActorStats stats_msg;
+
+  const auto start = Clock::now();
+  auto last_stats = start;
+  auto last_log = start;
+  std::int64_t last_stats_steps = 0;
+
+  auto take_policy = [&] {
+    // Only the newest sample matters (keep-last 1); decode the last one taken.
+    bool got = false;
+    while (policy_reader.take(policy_msg)) got = true;
+    if (!got) return;
+    newest_seen = std::max(newest_seen, policy_msg.version());
+    if (policy && policy_msg.version() <= counters_.policy_version) return;
+    std::string why;
+    std::optional<common::GaussianPolicy> received = dds::from_msg(policy_msg, rollout.obs_spec_hash(), why);
+    if (received && received->obs_dim() != rollout.obs_dim()) {
+      why = "input size " + std::to_string(received->obs_dim()) + " != obs dim " + std::to_string(rollout.obs_dim());
+      received.reset();
+    }
+    if (!received || received->act_dim() != common::Arena::kActionDim) {
+      ++counters_.policies_refused;
+      spdlog::warn("actor {}: refused policy version {}: {}", rollout_config.actor_id, policy_msg.version(),
+                   why.empty() ? "wrong action size" : why);
+      return;
+    }
+    if (!policy) {
+      spdlog::info("actor {}: first policy, version {}", rollout_config.actor_id, policy_msg.version());
+    }
+    policy = std::move(*received);
+    counters_.policy_version = policy_msg.version();
+    ++counters_.policies_applied;
+  };
+
+  // Chunks wait here while the learner cannot take them (its history is
+  // full, or no learner is matched: written then, they would reach no one).
+  std::deque<mact::msg::TransitionChunk> pending;
+  auto learner_present = [&] {
+    return policy_reader.matched_writers() > 0 && chunk_writer.matched_readers() > 0;
+  };
+  auto flush = [&] {
+    while (!pending.empty() && learner_present() && chunk_writer.write(pending.front())) {
+      ++counters_.chunks_published;
+      counters_.transitions_published += pending.front().rewards().size();
+      pending.pop_front();
+    }
+  };
+
+  auto publish_stats = [&](Clock::time_point now) {
+    const double dt = std::chrono::duration<double>(now - last_stats).count();
+    stats_msg.actor_id(rollout_config.actor_id);
+    stats_msg.incarnation(rollout_config.incarnation);
+    stats_msg.policy_version(counters_.policy_version);
+    stats_msg.env_steps(static_cast<std::uint64_t>(counters_.env_steps));
+    stats_msg.env_steps_per_second(
+        dt > 0 ? static_cast<float>(static_cast<double>(counters_.env_steps - last_stats_steps) / dt) : 0.0f);
+    stats_msg.episodes(counters_.episodes);
+    stats_msg.episodes_succeeded(counters_.episodes_succeeded);
+    stats_msg.chunks_published(counters_.chunks_published);
+    stats_msg.policy_lag(static_cast<float>(newest_seen - std::min(newest_seen, counters_.policy_version)));
+    stats_msg.arenas(static_cast<std::uint32_t>(rollout.num_arenas()));
+    stats_msg.agents(static_cast<std::uint32_t>(rollout.total_agents()));
+    stats_msg.policies_refused(counters_.policies_refused);
+    stats_msg.throttled_seconds(static_cast<float>(counters_.throttled_seconds));
+    stats_msg.stamp_ns(dds::now_ns());
+    stats_writer.write(stats_msg);
+    if (std::chrono::duration<double>(now - last_log).count() >= 10.0) {
+      spdlog::info("actor {}: {} env steps ({:.0f}/s), {} chunks, policy {}, waited {:.1f} s for the learner",
+                   rollout_config.actor_id, counters_.env_steps, stats_msg.env_steps_per_second(),
+                   counters_.chunks_published, counters_.policy_version, counters_.throttled_seconds);
+      last_log = now;
+    }
+    last_stats = now;
+    last_stats_steps = counters_.env_steps;
+  };
+
+  // Chunks written before the learner's reader is matched would reach no one
+  // (volatile durability): wait for its first policy, which it publishes as
+  // soon as its transitions reader exists.
+  spdlog::info("actor {}: waiting for the learner's first policy on {}", rollout_config.actor_id,
+               dds::topic_name(sc.topic_prefix, dds::kPolicyTopic));
+  while (!stop_.load() && !policy) {
+    if (policy_reader.wait_for_data(std::chrono::milliseconds(100))) take_policy();
+  }
+  while (!stop_.load() && chunk_writer.matched_readers() == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  while (!stop_.load()) {
+    if (config_.max_env_steps > 0 && counters_.env_steps >= config_.max_env_steps) break;
+    take_policy();  // between steps: a swap never happens mid-step
+    flush();
+    if (pending.size() >= kMaxPendingChunks) {
+      // The learner is slow (its rate limiter) or away: wait, never drop.
+      const auto t0 = Clock::now();
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      counters_.throttled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+      continue;
+    }
+    if (counters_.env_steps < config_.warmup_env_steps) {
+      rollout.act_random(rng);
+      rollout.step(0);
+    } else {
+      rollout.act_sample(*policy, rng);
+      rollout.step(counters_.policy_version);
+    }
+    counters_.env_steps = rollout.env_steps();
+    for (const common::TransitionChunk& chunk : rollout.ready_chunks()) {
+      pending.emplace_back();
+      dds::to_msg(chunk, pending.back());
+    }
+    flush();
+    for (const EpisodeResult& episode : rollout.finished_episodes()) {
+      ++counters_.episodes;
+      if (episode.metrics.success) ++counters_.episodes_succeeded;
+      episode_msg.actor_id(rollout_config.actor_id);
+      episode_msg.incarnation(rollout_config.incarnation);
+      episode_msg.episode_id(episode.episode_id);
+      episode_msg.policy_version(episode.policy_version);
+      episode_msg.evaluation(false);
+      episode_msg.seed(episode.seed);
+      episode_msg.agents(static_cast<std::uint32_t>(rollout.agents_per_arena()));
+      episode_msg.arrived(static_cast<std::uint32_t>(episode.metrics.num_arrived));
+      episode_msg.success(episode.metrics.success);
+      episode_msg.collisions(static_cast<std::uint32_t>(episode.metrics.collisions));
+      episode_msg.steps(static_cast<std::uint32_t>(episode.metrics.steps));
+      episode_msg.mean_return(static_cast<float>(episode.metrics.mean_return));
+      episode_msg.mean_path_length(static_cast<float>(episode.metrics.mean_path_length));
+      episode_msg.env_steps(static_cast<std::uint64_t>(counters_.env_steps));
+      episode_msg.stamp_ns(dds::now_ns());
+      episode_writer.write(episode_msg);
+    }
+    rollout.clear_ready();
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+  }
+  publish_stats(Clock::now());
+  // Hand over what is still pending, then let the learner acknowledge it.
+  const auto give_up = Clock::now() + std::chrono::seconds(2);
+  while (!pending.empty() && Clock::now() < give_up) {
+    flush();
+    if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending.size());
+  chunk_writer.wait_for_acknowledgments(std::chrono::seconds(2));
+  episode_writer.plain().wait_for_acknowledgments(std::chrono::seconds(1));
+  spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}",
+               rollout_config.actor_id, counters_.env_steps, counters_.chunks_published,
+               counters_.transitions_published, counters_.episodes, counters_.policy_version);
+}
+
+}  // namespace mact::actor

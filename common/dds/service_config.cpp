@@ -1,0 +1,50 @@
+#include "common/dds/service_config.h"
+
+#include "common/dds/topics.h"
+
+namespace mact::common::dds {
+
+void ServiceConfig::validate() const {
+  const std::string c = "service";
+  require(domain <= 232, c, "domain", domain, "in [0, 232]");
+  topic_name(topic_prefix, "x");  // throws ConfigError on a bad prefix
+  require(chunk_length >= 1 && chunk_length <= 10000, c, "chunk_length", chunk_length, "in [1, 10000]");
+  require(policy_every >= 1, c, "policy_every", policy_every, ">= 1");
+  require(checkpoint_every >= 1, c, "checkpoint_every", checkpoint_every, ">= 1");
+  require(rate_error_buffer >= 1.0, c, "rate_error_buffer", rate_error_buffer, ">= 1");
+  require_positive(c, "stats_period", stats_period);
+  require_positive(c, "beta_period", beta_period);
+  require_positive(c, "discriminator_steps_per_second", discriminator_steps_per_second);
+}
+
+void mark_trainer_keys(FieldReader& root) {
+  for (const char* key : {"algorithm", "scenario", "train_arrival_mode", "seed", "env_steps", "num_arenas",
+                          "warmup_env_steps", "updates_per_env_step", "learning_starts", "eval_every",
+                          "eval_episodes", "buffer_capacity", "discriminator_every", "progress_seconds",
+                          "output_dir", "init_checkpoint", "sac", "mixup", "energy_model", "beta_solver",
+                          "service"}) {
+    root.raw(key);
+  }
+}
+
+ServiceConfig read_service_config(FieldReader& parent) {
+  ServiceConfig config;
+  FieldReader r = parent.child("service");
+  r.read("domain", config.domain);
+  r.read("topic_prefix", config.topic_prefix);
+  r.read("ros2_names", config.ros2_names);
+  r.read("chunk_length", config.chunk_length);
+  r.read("policy_every", config.policy_every);
+  r.read("checkpoint_every", config.checkpoint_every);
+  r.read("checkpoint_buffer", config.checkpoint_buffer);
+  r.read("max_policy_lag", config.max_policy_lag);
+  r.read("rate_error_buffer", config.rate_error_buffer);
+  r.read("stats_period", config.stats_period);
+  r.read("beta_period", config.beta_period);
+  r.read("discriminator_steps_per_second", config.discriminator_steps_per_second);
+  r.finish();
+  config.validate();
+  return config;
+}
+
+}  // namespace mact::common::dds

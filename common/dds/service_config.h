@@ -1,0 +1,45 @@
+#pragma once
+/// The `service:` block of a training config (deploy/configs/train_*.yaml):
+/// what the actor, learner and discriminator processes need beyond the
+/// in-process trainer's keys. Every process of a cluster reads the same file.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "common/util/yaml_fields.h"
+
+namespace mact::common::dds {
+
+struct ServiceConfig {
+  std::uint32_t domain = 0;            ///< DDS domain id, 0..232
+  std::string topic_prefix = "mact/";  ///< topic names are <prefix><name>
+  /// Also publish stats and episodes under ROS 2 names (rt/<prefix><name>,
+  /// type mact::msg::dds_::<Type>_) for ROS 2 tools.
+  bool ros2_names = false;
+  int chunk_length = 50;               ///< actor: steps per transitions chunk, in [1, 10000]
+  int policy_every = 50;               ///< learner: updates between policy publications, >= 1
+  int checkpoint_every = 20000;        ///< learner: updates between checkpoints, >= 1
+  bool checkpoint_buffer = true;       ///< learner: checkpoints hold the replay buffer
+  /// learner: chunks more versions behind the newest are dropped (absent: no limit).
+  std::optional<std::uint64_t> max_policy_lag;
+  /// learner: drift of updates from the target ratio tolerated, in updates, >= 1.
+  double rate_error_buffer = 500.0;
+  double stats_period = 1.0;           ///< seconds between stats samples, > 0
+  double beta_period = 1.0;            ///< discriminator: seconds between mact/beta samples, > 0
+  /// discriminator: energy-model steps per second of wall time at most (> 0);
+  /// the in-process trainer does one per discriminator_every updates.
+  double discriminator_steps_per_second = 200.0;
+
+  void validate() const;
+};
+
+/// Every top-level key of a training config. A process reads its own keys,
+/// then marks these as read (mark_trainer_keys) so that finish() still
+/// refuses unknown keys; the learner reads and checks all of them.
+void mark_trainer_keys(FieldReader& root);
+
+/// Reads the `service` mapping of `parent` (absent: defaults) strictly.
+ServiceConfig read_service_config(FieldReader& parent);
+
+}  // namespace mact::common::dds

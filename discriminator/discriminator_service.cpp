@@ -1,0 +1,165 @@
+#include "discriminator/discriminator_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "common/dds/endpoint.h"
+#include "common/dds/messages.h"
+#include "common/dds/participant.h"
+#include "common/dds/topics.h"
+#include "common/replay/continuous_buffer.h"
+#include "common/sim/arena.h"
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+#include "discriminator/discriminator_core.h"
+#include "idl/betaPubSubTypes.h"
+#include "idl/statsPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
+
+namespace mact::discriminator {
+
+void DiscriminatorServiceConfig::validate() const {
+  const std::string c = "discriminator";
+  scenario.validate();
+  energy.validate();
+  solver.validate();
+  service.validate();
+  common::require(buffer_capacity >= 2, c, "buffer_capacity", static_cast<double>(buffer_capacity), ">= 2");
+  common::require(learning_starts >= 1, c, "learning_starts", static_cast<double>(learning_starts), ">= 1");
+  common::require(pairs_per_step >= 1, c, "sac.batch_size", pairs_per_step, ">= 1");
+  common::require(discriminator_every >= 1, c, "discriminator_every", discriminator_every, ">= 1");
+  common::require(max_seconds >= 0.0, c, "max_seconds", max_seconds, ">= 0");
+}
+
+DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
+  DiscriminatorServiceConfig config;
+  const YAML::Node root = common::load_yaml_file(path);
+  common::FieldReader reader(root, path);
+  std::string scenario_path = "deploy/configs/scenario_10.yaml";
+  std::string algorithm = "mact";
+  reader.read("scenario", scenario_path);
+  reader.read("algorithm", algorithm);
+  reader.read("seed", config.seed);
+  reader.read("buffer_capacity", config.buffer_capacity);
+  reader.read("learning_starts", config.learning_starts);
+  reader.read("discriminator_every", config.discriminator_every);
+  {
+    common::FieldReader sac = reader.child("sac");
+    sac.read("batch_size", config.pairs_per_step);
+  }
+  float initial_beta = 1.0f;
+  bool mixup_enabled = true;
+  {
+    common::FieldReader mixup = reader.child("mixup");
+    mixup.read("initial_beta", initial_beta);
+    mixup.read("adapt_beta", config.adapt_beta);
+    mixup.read("enabled", mixup_enabled);
+  }
+  common::FieldReader energy = reader.child("energy_model");
+  energy.read("hidden_sizes", config.energy.hidden_sizes);
+  energy.read("learning_rate", config.energy.learning_rate);
+  energy.read("batch_size", config.energy.batch_size);
+  energy.read("normalize_targets", config.energy.normalize_targets);
+  energy.finish();
+  common::FieldReader beta = reader.child("beta_solver");
+  beta.read("tolerance", config.solver.tolerance);
+  beta.read("beta_min", config.solver.beta_min);
+  beta.read("learning_rate", config.solver.learning_rate);
+  beta.read("max_log_step", config.solver.max_log_step);
+  beta.finish();
+  config.service = common::dds::read_service_config(reader);
+  common::dds::mark_trainer_keys(reader);
+  reader.finish();
+  if (algorithm != "mact" && algorithm != "sac") {
+    throw common::ConfigError(path + ".algorithm = '" + algorithm + "': must be sac or mact");
+  }
+  config.adapt_beta = config.adapt_beta && mixup_enabled && algorithm == "mact";
+  config.solver.initial_beta = std::max(initial_beta, config.solver.beta_min);
+  config.scenario = common::load_scenario_config(scenario_path);
+  config.validate();
+  return config;
+}
+
+DiscriminatorService::DiscriminatorService(const DiscriminatorServiceConfig& config) : config_(config) {
+  config_.validate();
+}
+
+void DiscriminatorService::run() {
+  namespace dds = common::dds;
+  using Clock = std::chrono::steady_clock;
+  const dds::ServiceConfig& sc = config_.service;
+  const common::Arena probe(config_.scenario);
+  constexpr int kAct = common::Arena::kActionDim;
+  common::ContinuousBufferConfig buffer_config;
+  buffer_config.capacity = config_.buffer_capacity;
+  buffer_config.obs_dim = probe.obs_dim();
+  buffer_config.act_dim = kAct;
+  common::ContinuousTransitionBuffer buffer(buffer_config);
+  common::Rng init_rng(common::derive_seed(config_.seed, 3));
+  common::Rng rng(common::derive_seed(config_.seed, 5));
+  DiscriminatorCore core(config_.energy, config_.solver, probe.obs_dim(), kAct, config_.pairs_per_step, init_rng);
+
+  dds::Participant participant(sc.domain);
+  dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.reader);
+  dds::Reader<mact::msg::LearnerStatsPubSubType> stats_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kLearnerStatsTopic), dds::kStatsQos.reader);
+  dds::Writer<mact::msg::BetaPubSubType> beta_writer(
+      participant, dds::topic_name(sc.topic_prefix, dds::kBetaTopic), dds::kBetaQos.writer);
+
+  mact::msg::TransitionChunk chunk_msg;
+  common::TransitionChunk chunk;
+  mact::msg::LearnerStats stats_msg;
+  mact::msg::Beta beta_msg;
+  std::uint64_t learner_updates = 0;
+  std::uint64_t undecodable = 0;
+  const auto start = Clock::now();
+  auto last_beta = start - std::chrono::hours(1);
+  auto last_step = start;
+  const auto min_step_interval = std::chrono::duration<double>(1.0 / sc.discriminator_steps_per_second);
+
+  spdlog::info("discriminator: tolerance M = {}, beta starts at {}, {}, domain {}", config_.solver.tolerance,
+               core.beta(), config_.adapt_beta ? "adapting" : "fixed (plain SAC or adapt_beta off)", sc.domain);
+  while (!stop_.load()) {
+    const auto now = Clock::now();
+    if (config_.max_seconds > 0 && std::chrono::duration<double>(now - start).count() >= config_.max_seconds) break;
+    int taken = 0;
+    while (taken < 256 && chunk_reader.take(chunk_msg)) {
+      ++taken;
+      if (dds::from_msg(chunk_msg, chunk) != dds::DecodeStatus::kOk) {
+        ++undecodable;
+        continue;
+      }
+      buffer.add_chunk(chunk);
+    }
+    while (stats_reader.take(stats_msg)) learner_updates = std::max(learner_updates, stats_msg.updates());
+    bool stepped = false;
+    if (config_.adapt_beta && buffer.size() >= config_.learning_starts && buffer.num_pairs() > 0 &&
+        static_cast<std::uint64_t>(core.steps()) * static_cast<std::uint64_t>(config_.discriminator_every) <
+            learner_updates &&
+        now - last_step >= min_step_interval) {
+      core.step(buffer, rng);
+      last_step = now;
+      stepped = true;
+    }
+    if (now - last_beta >= std::chrono::duration<double>(sc.beta_period)) {
+      beta_msg.version(++published_);
+      beta_msg.mixup_beta(core.beta());
+      beta_msg.measured_energy(core.last_energy());
+      beta_msg.tolerance(config_.solver.tolerance);
+      beta_msg.discriminator_step(static_cast<std::uint64_t>(core.steps()));
+      beta_msg.stamp_ns(dds::now_ns());
+      beta_writer.write(beta_msg);
+      last_beta = now;
+    }
+    if (taken == 0 && !stepped) chunk_reader.wait_for_data(std::chrono::milliseconds(2));
+  }
+  spdlog::info("discriminator: stopped after {} steps, {} betas published (beta {:.4f}, energy {:.3e}), buffer {}, "
+               "{} undecodable chunks, {} gaps",
+               core.steps(), published_, core.beta(), core.last_energy(), buffer.size(), undecodable,
+               buffer.counters().gaps);
+}
+
+}  // namespace mact::discriminator

@@ -1,0 +1,57 @@
+#pragma once
+/// The discriminator process (DESIGN.md): its own continuous-transition
+/// buffer fed from mact/transitions through the same reliable reader the
+/// learner uses (it takes every chunk at once, so it never holds the actors
+/// back; a best-effort reader would, in Fast DDS 2.9, let a keep-all writer
+/// discard samples the learner has not received - measured, docs/CLUSTER.md), the
+/// DiscriminatorCore stepped once per `discriminator_every` learner updates
+/// (read from mact/learner_stats, as the in-process trainer does it, at most
+/// service.discriminator_steps_per_second), and beta published on mact/beta
+/// every service.beta_period seconds (reliable, transient-local).
+
+#include <atomic>
+#include <cstdint>
+
+#include "common/dds/service_config.h"
+#include "common/sim/scenario_config.h"
+#include "discriminator/beta_solver.h"
+#include "discriminator/energy_model.h"
+
+namespace mact::discriminator {
+
+struct DiscriminatorServiceConfig {
+  common::ScenarioConfig scenario;   ///< for the observation size
+  EnergyModelConfig energy;
+  BetaSolverConfig solver;           ///< initial_beta from mixup.initial_beta
+  bool adapt_beta = true;            ///< false (or plain SAC): publish the initial beta only
+  std::int64_t buffer_capacity = 1'000'000;
+  std::int64_t learning_starts = 5000;  ///< transitions before the first step
+  int pairs_per_step = 256;          ///< sac.batch_size
+  int discriminator_every = 4;       ///< learner updates per step
+  std::uint64_t seed = 1;
+  common::dds::ServiceConfig service;
+  double max_seconds = 0.0;          ///< stop after this long (0: until stopped); tests
+
+  void validate() const;
+};
+
+/// Reads the discriminator's keys of a training config (scenario, seed,
+/// buffer_capacity, learning_starts, discriminator_every, algorithm,
+/// sac.batch_size, mixup.initial_beta/adapt_beta, energy_model, beta_solver,
+/// service); unknown keys throw ConfigError naming them.
+DiscriminatorServiceConfig load_discriminator_config(const std::string& path);
+
+class DiscriminatorService {
+ public:
+  explicit DiscriminatorService(const DiscriminatorServiceConfig& config);
+  void run();
+  void stop() { stop_.store(true); }
+  std::uint64_t betas_published() const { return published_; }
+
+ private:
+  DiscriminatorServiceConfig config_;
+  std::atomic<bool> stop_{false};
+  std::uint64_t published_ = 0;
+};
+
+}  // namespace mact::discriminator

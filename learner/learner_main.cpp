@@ -1,0 +1,59 @@
+// mact_learner: the learner process of the MACT service (learner/learner_service.h).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <iostream>
+
+#include "common/dds/profiles.h"
+#include "common/util/config_error.h"
+#include "learner/learner_service.h"
+
+namespace {
+mact::learner::LearnerService* g_service = nullptr;
+void on_signal(int) {
+  if (g_service) g_service->stop();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"mact_learner: trains SAC or MACT from the chunks on mact/transitions, publishes the policy\n"
+               "(mact/policy) and stats, evaluates into curve.csv and checkpoints into the output folder;\n"
+               "resumes from <out>/learner_checkpoint.bin when it exists. SIGINT/SIGTERM: final evaluation,\n"
+               "checkpoint, exit 0."};
+  std::string config_path = "deploy/configs/train_10.yaml";
+  std::string output_dir, algorithm;
+  std::int64_t domain = -1, env_steps = -1, seed = -1, eval_every = -1;
+  app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
+  app.add_option("-o,--out", output_dir, "override: output folder");
+  app.add_option("-a,--algorithm", algorithm, "override: sac | mact");
+  app.add_option("--domain", domain, "override: DDS domain id (service.domain)");
+  app.add_option("-n,--env-steps", env_steps, "override: env-step budget");
+  app.add_option("-s,--seed", seed, "override: run seed");
+  app.add_option("--eval-every", eval_every, "override: env steps between evaluations");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    mact::learner::TrainerConfig config = mact::learner::load_trainer_config(config_path);
+    if (!output_dir.empty()) config.output_dir = output_dir;
+    if (!algorithm.empty()) config.algorithm = mact::learner::parse_algorithm(algorithm, "--algorithm");
+    if (domain >= 0) config.service.domain = static_cast<std::uint32_t>(domain);
+    if (env_steps >= 0) config.env_steps = env_steps;
+    if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
+    if (eval_every >= 0) config.eval_every = eval_every;
+    config.validate();
+    mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());
+    mact::learner::LearnerService service(config);
+    g_service = &service;
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    service.run();
+    g_service = nullptr;
+  } catch (const mact::common::ConfigError& e) {
+    std::cerr << "mact_learner: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "mact_learner: error: " << e.what() << std::endl;
+    return 1;
+  }
+  return 0;
+}

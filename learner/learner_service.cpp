@@ -1,0 +1,342 @@
+#include "learner/learner_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+#include "actor/evaluation.h"
+#include "common/dds/endpoint.h"
+#include "common/dds/messages.h"
+#include "common/dds/participant.h"
+#include "common/dds/topics.h"
+#include "common/nn/serialization.h"
+#include "common/policy/learned_policy.h"
+#include "common/sim/arena.h"
+#include "common/util/config_error.h"
+#include "idl/betaPubSubTypes.h"
+#include "idl/policyPubSubTypes.h"
+#include "idl/statsPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
+#include "learner/learner_core.h"
+#include "learner/rate_limiter.h"
+#include "learner/training_run.h"
+
+namespace mact::learner {
+
+namespace {
+
+constexpr char kLearnerMagic[8] = "MACTLRN";
+constexpr std::uint32_t kLearnerFormatVersion = 1;
+
+// What a service checkpoint holds besides SAC (and the buffer).
+struct LearnerState {
+  std::uint32_t incarnation = 0;
+  std::uint64_t policy_version = 0;
+  std::int64_t inserts = 0;  // rate limiter
+  std::int64_t samples = 0;
+  float beta = 0.0f;
+  std::uint64_t beta_version = 0;
+  std::int64_t env_steps = 0;
+  std::int64_t next_eval = 0;
+  std::int64_t checkpoints = 0;
+};
+
+LearnerCoreConfig core_config(const TrainerConfig& c) {
+  LearnerCoreConfig l;
+  l.algorithm = c.algorithm;
+  l.buffer.capacity = c.buffer_capacity;
+  l.sac = c.sac;
+  l.mixup = c.mixup;
+  l.max_policy_lag = c.service.max_policy_lag;
+  return l;
+}
+
+common::ScenarioConfig training_scenario(const TrainerConfig& c) {
+  common::ScenarioConfig scenario = c.scenario;
+  scenario.episode.arrival_mode = c.train_arrival_mode;
+  return scenario;
+}
+
+void save_service_checkpoint(const std::string& path, const LearnerState& state, const LearnerCore& core,
+                             bool with_buffer) {
+  common::write_file_atomically(path, [&](common::BinaryWriter& w) {
+    common::write_checkpoint_header(w, kLearnerMagic, kLearnerFormatVersion, core.sac().obs_dim(),
+                                    core.sac().act_dim());
+    w.u32(state.incarnation);
+    w.u64(state.policy_version);
+    w.i64(state.inserts);
+    w.i64(state.samples);
+    w.f32(state.beta);
+    w.u64(state.beta_version);
+    w.i64(state.env_steps);
+    w.i64(state.next_eval);
+    w.i64(state.checkpoints);
+    w.u32(with_buffer ? 1 : 0);
+    w.checksum();
+    core.sac().write_checkpoint(w);
+    if (with_buffer) core.buffer().write(w);
+  });
+}
+
+LearnerState load_service_checkpoint(const std::string& path, LearnerCore& core) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw common::ConfigError(path + ": cannot open learner checkpoint");
+  common::BinaryReader r(in, path);
+  common::read_checkpoint_header(r, kLearnerMagic, kLearnerFormatVersion, core.sac().obs_dim(),
+                                 core.sac().act_dim(), "learner");
+  LearnerState s;
+  s.incarnation = r.u32("incarnation");
+  s.policy_version = r.u64("policy_version");
+  s.inserts = r.i64("inserts");
+  s.samples = r.i64("samples");
+  s.beta = r.f32("beta");
+  s.beta_version = r.u64("beta_version");
+  s.env_steps = r.i64("env_steps");
+  s.next_eval = r.i64("next_eval");
+  s.checkpoints = r.i64("checkpoints");
+  const std::uint32_t with_buffer = r.u32("with_buffer");
+  if (s.inserts < 0 || s.samples < 0 || s.env_steps < 0 || s.next_eval < 0 || s.checkpoints < 0) {
+    r.fail("counters", "negative");
+  }
+  if (!(std::isfinite(s.beta) && s.beta >= 0.0f && s.beta <= 1.0f)) r.fail("beta", "not in [0, 1]");
+  if (with_buffer > 1) r.fail("with_buffer", "not 0 or 1");
+  r.checksum("state_checksum");
+  core.sac().read_checkpoint(r);
+  if (with_buffer == 1) core.buffer().read(r);
+  r.expect_end();
+  return s;
+}
+
+}  // namespace
+
+std::string LearnerService::checkpoint_path(const std::string& output_dir) {
+  return output_dir + "/learner_checkpoint.bin";
+}
+
+LearnerService::LearnerService(const TrainerConfig& config) : config_(config) { config_.validate(); }
+LearnerService::~LearnerService() = default;
+
+void LearnerService::run() {
+  namespace dds = common::dds;
+  using Clock = std::chrono::steady_clock;
+  const dds::ServiceConfig& sc = config_.service;
+  const common::ScenarioConfig scenario = training_scenario(config_);
+  const common::Arena probe(scenario);
+  const int obs_dim = probe.obs_dim();
+  const int agents = probe.num_agents();
+  constexpr int kAct = common::Arena::kActionDim;
+
+  LearnerCore core(core_config(config_), probe.obs_spec(), obs_dim, kAct, common::derive_seed(config_.seed, 2));
+  common::Rng rng(common::derive_seed(config_.seed, 4));
+  RateLimiterConfig limiter_config;
+  limiter_config.samples_per_insert = config_.updates_per_env_step / agents;
+  limiter_config.min_size_to_sample = config_.learning_starts;
+  limiter_config.error_buffer = sc.rate_error_buffer;
+  RateLimiter limiter(limiter_config);
+
+  std::filesystem::create_directories(config_.output_dir);
+  const std::string ckpt = checkpoint_path(config_.output_dir);
+  LearnerState state;
+  const bool resume = std::filesystem::exists(ckpt);
+  if (resume) {
+    state = load_service_checkpoint(ckpt, core);
+    ++state.incarnation;
+    // Versions above any published after that checkpoint (at most one per
+    // policy_every updates until the next checkpoint).
+    state.policy_version += static_cast<std::uint64_t>(sc.checkpoint_every / sc.policy_every) + 2;
+    limiter.restore(state.inserts, state.samples);
+    if (state.beta > 0.0f) core.set_beta(state.beta);
+    spdlog::info("learner: resumed from {} (incarnation {}, {} updates, {} env steps, buffer {}), next version {}",
+                 ckpt, state.incarnation, core.updates(), state.env_steps, core.buffer().size(),
+                 state.policy_version + 1);
+  } else if (!config_.init_checkpoint.empty()) {
+    core.sac().load_checkpoint(config_.init_checkpoint);
+    spdlog::info("learner: starting from {} ({} earlier updates)", config_.init_checkpoint, core.updates());
+  }
+  core.set_policy_version(state.policy_version);
+
+  TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, 1, config_.progress_seconds, resume);
+  common::GaussianMeanPolicy eval_policy(core.sac().policy(), to_string(config_.algorithm));
+
+  dds::Participant participant(sc.domain);
+  dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.reader);
+  dds::Reader<mact::msg::BetaPubSubType> beta_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kBetaTopic), dds::kBetaQos.reader);
+  dds::Writer<mact::msg::PolicyPubSubType> policy_writer(
+      participant, dds::topic_name(sc.topic_prefix, dds::kPolicyTopic), dds::kPolicyQos.writer);
+  dds::TopicWriter<mact::msg::LearnerStatsPubSubType> stats_writer(
+      participant, sc.topic_prefix, dds::kLearnerStatsTopic, dds::kStatsQos.writer, sc.ros2_names);
+
+  mact::msg::TransitionChunk chunk_msg;
+  common::TransitionChunk chunk;
+  mact::msg::Policy policy_msg;
+  mact::msg::Beta beta_msg;
+  mact::msg::LearnerStats stats_msg;
+  std::array<std::uint64_t, common::kNumChunkStatus> dropped{};
+
+  const auto start = Clock::now();
+  auto last_stats = start;
+  std::int64_t last_stats_updates = core.updates();
+  auto last_beta_change = start;
+  bool have_beta = state.beta_version > 0;
+  bool inserts_waiting = false;
+  bool updates_waiting = false;
+  float last_energy = 0.0f;
+
+  auto publish_policy = [&] {
+    dds::to_msg(core.sac().policy(), core.next_policy_version(), static_cast<std::uint64_t>(core.updates()),
+                policy_msg);
+    policy_writer.write(policy_msg);
+    ++counters_.policies_published;
+  };
+  auto checkpoint = [&] {
+    state.policy_version = core.policy_version();
+    state.inserts = limiter.inserts();
+    state.samples = limiter.samples();
+    state.beta = core.beta();
+    ++state.checkpoints;
+    save_service_checkpoint(ckpt, state, core, sc.checkpoint_buffer);
+    ++counters_.checkpoints_written;
+  };
+  auto evaluate_now = [&] {
+    CurvePoint p = run.evaluate(config_.scenario, eval_policy, state.env_steps, core.updates());
+    p.beta = config_.algorithm == Algorithm::kMact ? core.beta() : 0.0;
+    p.energy = last_energy;
+    p.alpha = core.sac().alpha();
+    run.record(p, fmt::format("beta {:.3f}  lag {:.1f}", p.beta, core.mean_policy_lag()), {});
+  };
+  auto publish_stats = [&](Clock::time_point now) {
+    const double dt = std::chrono::duration<double>(now - last_stats).count();
+    const common::BufferCounters& b = core.buffer().counters();
+    const LearnerCounters& l = core.counters();
+    stats_msg.policy_version(core.policy_version());
+    stats_msg.updates(static_cast<std::uint64_t>(core.updates()));
+    stats_msg.updates_per_second(dt > 0 ? static_cast<float>(static_cast<double>(core.updates() - last_stats_updates) / dt) : 0.0f);
+    stats_msg.critic_loss(core.last_stats().critic_loss);
+    stats_msg.actor_loss(core.last_stats().actor_loss);
+    stats_msg.alpha(core.sac().alpha());
+    stats_msg.alpha_loss(0.0f);
+    stats_msg.beta(core.beta());
+    stats_msg.buffer_transitions(static_cast<std::uint64_t>(core.buffer().size()));
+    stats_msg.buffer_agents(static_cast<std::uint32_t>(core.buffer().num_segments()));
+    stats_msg.transitions_received(l.transitions_received);
+    stats_msg.transitions_dropped(b.steps_dropped);
+    stats_msg.policy_lag(static_cast<float>(core.mean_policy_lag()));
+    stats_msg.stamp_ns(dds::now_ns());
+    stats_msg.incarnation(state.incarnation);
+    stats_msg.beta_version(state.beta_version);
+    stats_msg.beta_age_seconds(have_beta ? static_cast<float>(std::chrono::duration<double>(now - last_beta_change).count()) : -1.0f);
+    stats_msg.mean_q(core.last_stats().mean_q);
+    stats_msg.entropy(core.last_stats().entropy);
+    stats_msg.updates_per_transition(static_cast<float>(limiter.ratio()));
+    stats_msg.updates_waiting(updates_waiting);
+    stats_msg.inserts_waiting(inserts_waiting);
+    stats_msg.chunks_received(l.chunks_received + counters_.chunks_undecodable);
+    using CS = common::ChunkStatus;
+    auto d = [&](CS s) { return b.dropped[static_cast<std::size_t>(s)]; };
+    stats_msg.dropped_bad_dims(d(CS::kBadDims) + dropped[static_cast<std::size_t>(CS::kBadDims)]);
+    stats_msg.dropped_bad_size(d(CS::kBadSize) + dropped[static_cast<std::size_t>(CS::kBadSize)]);
+    stats_msg.dropped_non_finite(d(CS::kNonFinite));
+    stats_msg.dropped_bad_terminal(d(CS::kBadTerminal));
+    stats_msg.dropped_out_of_order(d(CS::kOutOfOrder));
+    stats_msg.dropped_too_large(d(CS::kTooLarge));
+    stats_msg.dropped_stale(l.dropped_stale);
+    stats_msg.dropped_bad_version(l.dropped_bad_version);
+    stats_msg.gaps(b.gaps);
+    stats_msg.checkpoints_written(counters_.checkpoints_written);
+    stats_writer.write(stats_msg);
+    last_stats = now;
+    last_stats_updates = core.updates();
+  };
+
+  spdlog::info("learner: {} on {}-agent arenas, obs dim {}, budget {} env steps, {} updates per transition, domain {}",
+               to_string(config_.algorithm), agents, obs_dim, config_.env_steps, limiter_config.samples_per_insert,
+               sc.domain);
+  publish_policy();  // actors explore with it after their warm-up; late joiners get the newest at once
+
+  while (!stop_.load() && state.env_steps < config_.env_steps) {
+    while (beta_reader.take(beta_msg)) {
+      const double beta = beta_msg.mixup_beta();
+      if (!(std::isfinite(beta) && beta > 0.0 && beta <= 1.0)) {
+        ++counters_.betas_refused;
+        continue;
+      }
+      if (core.adapts_beta()) core.set_beta(static_cast<float>(beta));
+      state.beta_version = beta_msg.version();
+      last_energy = static_cast<float>(beta_msg.measured_energy());
+      last_beta_change = Clock::now();
+      have_beta = true;
+      ++counters_.betas_applied;
+    }
+
+    int taken = 0;
+    inserts_waiting = !limiter.can_insert();
+    while (taken < 64 && limiter.can_insert() && chunk_reader.take(chunk_msg)) {
+      ++taken;
+      const dds::DecodeStatus decoded = dds::from_msg(chunk_msg, chunk);
+      if (decoded != dds::DecodeStatus::kOk) {
+        ++counters_.chunks_undecodable;
+        ++dropped[static_cast<std::size_t>(decoded == dds::DecodeStatus::kBadDims ? common::ChunkStatus::kBadDims
+                                                                                   : common::ChunkStatus::kBadSize)];
+        continue;
+      }
+      ++counters_.chunks_received;
+      if (core.ingest(chunk) == IngestStatus::kAccepted) {
+        ++counters_.chunks_accepted;
+        limiter.inserted(chunk.steps());
+        state.env_steps = limiter.inserts() / agents;
+      }
+    }
+
+    int updated = 0;
+    updates_waiting = !limiter.can_update() && core.can_update();
+    while (updated < 16 && limiter.can_update() && core.can_update()) {
+      core.update(rng);
+      limiter.updated();
+      ++updated;
+      if (core.updates() % sc.policy_every == 0) publish_policy();
+      if (core.updates() % sc.checkpoint_every == 0) checkpoint();
+    }
+    if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(2));
+
+    if (state.env_steps >= state.next_eval) {
+      evaluate_now();
+      state.next_eval += config_.eval_every;
+    }
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+    double steps_per_second = 0.0;
+    double updates_per_second = 0.0;
+    if (run.progress_due(state.env_steps, core.updates(), steps_per_second, updates_per_second)) {
+      spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  q {:.2f}  "
+                   "alpha {:.4f}  beta {:.3f}  lag {:.1f}  ratio {:.3f}{}{}",
+                   state.env_steps, 100.0 * static_cast<double>(state.env_steps) / static_cast<double>(config_.env_steps),
+                   steps_per_second, updates_per_second, core.buffer().size(), core.last_stats().mean_q,
+                   core.sac().alpha(), core.beta(), core.mean_policy_lag(), limiter.ratio(),
+                   inserts_waiting ? "  (actors wait)" : "", updates_waiting ? "  (updates wait)" : "");
+    }
+  }
+  evaluate_now();
+  publish_policy();
+  checkpoint();
+  core.sac().policy().save(config_.output_dir + "/policy.bin");
+  core.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
+  publish_stats(Clock::now());
+  policy_writer.wait_for_acknowledgments(std::chrono::seconds(1));
+  const common::BufferCounters& b = core.buffer().counters();
+  spdlog::info("learner: done: {} env steps, {} updates, {} chunks accepted of {} ({} undecodable, {} refused by "
+               "the buffer, {} stale, {} bad version), {} gaps, policy version {}, {:.0f} s; wrote {}/curve.csv, "
+               "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations",
+               state.env_steps, core.updates(), counters_.chunks_accepted,
+               counters_.chunks_received + counters_.chunks_undecodable, counters_.chunks_undecodable,
+               b.dropped_total(), core.counters().dropped_stale, core.counters().dropped_bad_version, b.gaps,
+               core.policy_version(), run.seconds(), config_.output_dir, counters_.betas_applied,
+               b.new_incarnations);
+}
+
+}  // namespace mact::learner
