@@ -60,7 +60,7 @@ add_dependencies(cyclone_interop_test cyclone_count)
 add_test(NAME cyclone_interop_test
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/common/dds/run_isolated.sh
           $<TARGET_FILE:cyclone_interop_test>)
-set_tests_properties(cyclone_interop_test PROPERTIES LABELS integration TIMEOUT 120
+set_tests_properties(cyclone_interop_test PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Integration: with a type object registered (episode.idl generated again here
@@ -95,5 +95,5 @@ add_dependencies(cyclone_interop_type_information_test cyclone_count)
 add_test(NAME cyclone_interop_type_information_test
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/common/dds/run_isolated.sh
           $<TARGET_FILE:cyclone_interop_type_information_test>)
-set_tests_properties(cyclone_interop_type_information_test PROPERTIES LABELS integration TIMEOUT 120
+set_tests_properties(cyclone_interop_type_information_test PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -14,7 +14,7 @@ target_link_libraries(dds_roundtrip_test PRIVATE mact::dds mact::idl
 target_compile_definitions(dds_roundtrip_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME dds_roundtrip_test
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_isolated.sh $<TARGET_FILE:dds_roundtrip_test>)
-set_tests_properties(dds_roundtrip_test PROPERTIES LABELS integration TIMEOUT 120
+set_tests_properties(dds_roundtrip_test PROPERTIES LABELS integration TIMEOUT 120 SKIP_RETURN_CODE 77
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # Unit: the wire <-> core conversions of the process adapters (no DDS traffic).

@@ -1,0 +1,64 @@
+#!/bin/sh
+# Must-show (7): the service across hosts. Two network namespaces joined by a
+# veth link stand for two hosts (10.77.<n>.1 and .2); the learner and the
+# discriminator run on host A, two actors on host B, over UDP only (no shared
+# memory, so every byte crosses the link), discovered through a Fast DDS
+# discovery server on host A (`fastdds discovery`). Nothing touches the
+# machine's real interfaces. Needs root for `ip netns`; skipped (exit 77)
+# where namespaces cannot be made.
+# usage: multihost_test.sh BUILD_DIR
+set -u
+build=$(readlink -f "$1")
+root=$(cd "$(dirname "$0")/../.." && pwd)
+cd "$root"
+n=$(( $$ % 200 + 20 ))
+a=mact_test_${$}_a; b=mact_test_${$}_b
+work=$(mktemp -d /tmp/mact_multihost_XXXXXX)
+pids=""
+cleanup() {
+  for p in $pids; do kill -9 "$p" 2>/dev/null; done
+  ip netns del "$a" 2>/dev/null; ip netns del "$b" 2>/dev/null
+  [ "${keep:-0}" = 1 ] || rm -rf "$work"
+}
+trap cleanup EXIT INT TERM
+if ! ip netns add "$a" 2>/dev/null; then echo "multihost_test: SKIPPED: cannot create network namespaces here"; exit 77; fi
+ip netns add "$b" || exit 1
+ip link add veth_a netns "$a" type veth peer name veth_b netns "$b" || exit 1
+ip -n "$a" addr add 10.77.$n.1/24 dev veth_a; ip -n "$b" addr add 10.77.$n.2/24 dev veth_b
+for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
+ip -n "$a" link set veth_a up; ip -n "$b" link set veth_b up
+# UDP only: the multi-host profile without its shared-memory transport.
+sed -e '/<userTransports>/,/<\/userTransports>/{/mact_shm/d}' deploy/profiles/multihost_udp.xml > "$work/udp_only.xml"
+export MACT_PROFILES="$work/udp_only.xml" ROS_DISCOVERY_SERVER="10.77.$n.1:11811"
+domain=64
+cfg=deploy/configs/train_10.yaml
+ip netns exec "$a" fastdds discovery -i 0 -l 10.77.$n.1 -p 11811 > "$work/server.log" 2>&1 & pids="$pids $!"
+sleep 1
+ip netns exec "$a" "$build/learner/mact_learner" -c $cfg --domain $domain -o "$work/out" -n 8000 --eval-every 100000000 > "$work/learner.log" 2>&1 & learner=$!; pids="$pids $learner"
+ip netns exec "$a" "$build/discriminator/mact_discriminator" -c $cfg --domain $domain > "$work/disc.log" 2>&1 & pids="$pids $!"
+ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 1 --max-env-steps 4000 > "$work/actor_1.log" 2>&1 & pids="$pids $!"
+ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 2 --max-env-steps 4000 > "$work/actor_2.log" 2>&1 & pids="$pids $!"
+i=0; while kill -0 $learner 2>/dev/null && [ $i -lt 240 ]; do sleep 0.5; i=$((i+1)); done
+fail() { echo "multihost_test: FAILED: $*"; for f in learner actor_1 actor_2 disc server; do echo "--- $f"; tail -n 15 "$work/$f.log"; done; exit 1; }
+kill -0 $learner 2>/dev/null && fail "the learner did not finish its 8000 env steps in 120 s"
+wait $learner; [ $? -eq 0 ] || fail "the learner exited non-zero"
+done_line=$(grep "learner: done:" "$work/learner.log") || fail "no final line"
+echo "$done_line"
+echo "$done_line" | grep -q "done: 8000 env steps" || fail "not 8000 env steps"
+accepted=$(echo "$done_line" | sed -n 's/.* \([0-9]*\) chunks accepted of \([0-9]*\) (0 undecodable, 0 refused by the buffer, 0 stale, 0 bad version), 0 gaps.*/\1 \2/p')
+[ -n "$accepted" ] || fail "drops or gaps: $done_line"
+set -- $accepted
+[ "$1" = "$2" ] || fail "accepted $1 of $2"
+sleep 3  # the actors finish their exit
+published=0
+for k in 1 2; do
+  c=$(sed -n 's/.*stopped after 4000 env steps, \([0-9]*\) chunks.*/\1/p' "$work/actor_$k.log")
+  [ -n "$c" ] || fail "actor $k did not stop after 4000 env steps"
+  published=$((published + c))
+  v=$(sed -n 's/.*stopped after.*policy \([0-9]*\)$/\1/p' "$work/actor_$k.log")
+  [ "${v:-0}" -gt 1 ] || fail "actor $k never got a policy beyond the first across the link"
+done
+[ "$published" = "$1" ] || fail "actors published $published chunks, the learner accepted $1"
+grep -q "betas applied" "$work/learner.log" || fail "no beta line"
+grep -h "publish -> applied" "$work"/actor_*.log | sed "s/.*actor/actor/"
+echo "multihost_test: OK: $1 chunks from host B accepted on host A over UDP, policies crossed back"

@@ -1,0 +1,401 @@
+// The MACT service as real processes over real DDS (the default profile:
+// shared memory and 127.0.0.1; ctest runs this binary in a private network
+// namespace, tests/common/dds/run_isolated.sh). Each test has a domain of its
+// own, bounds every wait, and its ChildProcess objects stop (SIGKILL at the
+// latest) every process it started, also when an assertion fails.
+//
+// Counts come from the processes' final log lines (the learner's "done: ..."
+// and the actors' "stopped after ..."), from mact/learner_stats and
+// mact/actor_stats read here, and from mact/policy read here.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "common/dds/endpoint.h"
+#include "common/dds/participant.h"
+#include "common/dds/profiles.h"
+#include "common/dds/topics.h"
+#include "common/process/child_process.h"
+#include "idl/policyPubSubTypes.h"
+#include "idl/statsPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
+#include "tests/common/process/process_test_util.h"
+
+namespace mact {
+namespace {
+
+using process::ChildProcess;
+using process::ProcessSpec;
+using process::testing::read_file;
+using process::testing::ScratchDir;
+using process::testing::wait_until;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+namespace dds = common::dds;
+
+const std::string kBin = MACT_BINARY_DIR;
+const std::string kConfig = "deploy/configs/train_10.yaml";
+
+// The newest sample of a best-effort stats topic, and every policy version.
+class Observer {
+ public:
+  explicit Observer(std::uint32_t domain)
+      : participant_(domain),
+        policy_(participant_, dds::topic_name(dds::kPolicyTopic), dds::kPolicyQos.reader),
+        learner_stats_(participant_, dds::topic_name(dds::kLearnerStatsTopic), dds::kStatsQos.reader),
+        actor_stats_(participant_, dds::topic_name(dds::kActorStatsTopic), dds::kStatsQos.reader) {}
+
+  void poll() {
+    mact::msg::Policy policy;
+    while (policy_.take(policy)) versions_.push_back(policy.version());
+    mact::msg::LearnerStats learner;
+    while (learner_stats_.take(learner)) learner_ = learner;
+    mact::msg::ActorStats actor;
+    while (actor_stats_.take(actor)) actors_[actor.actor_id()] = actor;
+  }
+  /// Polls until `done` holds or `bound` passes.
+  bool poll_until(const std::function<bool()>& done, milliseconds bound) {
+    return wait_until([&] {
+      poll();
+      return done();
+    }, bound);
+  }
+  std::uint64_t newest_version() const { return versions_.empty() ? 0 : versions_.back(); }
+  const std::vector<std::uint64_t>& versions() const { return versions_; }
+  const std::optional<mact::msg::LearnerStats>& learner() const { return learner_; }
+  std::optional<mact::msg::ActorStats> actor(std::uint32_t id) const {
+    const auto it = actors_.find(id);
+    if (it == actors_.end()) return std::nullopt;
+    return it->second;
+  }
+  dds::Participant& participant() { return participant_; }
+
+ private:
+  dds::Participant participant_;
+  dds::Reader<mact::msg::PolicyPubSubType> policy_;
+  dds::Reader<mact::msg::LearnerStatsPubSubType> learner_stats_;
+  dds::Reader<mact::msg::ActorStatsPubSubType> actor_stats_;
+  std::vector<std::uint64_t> versions_;
+  std::optional<mact::msg::LearnerStats> learner_;
+  std::map<std::uint32_t, mact::msg::ActorStats> actors_;
+};
+
+bool strictly_increasing(const std::vector<std::uint64_t>& v) {
+  for (std::size_t k = 1; k < v.size(); ++k)
+    if (v[k] <= v[k - 1]) return false;
+  return true;
+}
+
+class ServiceTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { dds::load_profiles(dds::default_profiles_path()); }
+
+  std::string log_path(const std::string& name) const { return dir_.file(name + ".log"); }
+  std::string log(const std::string& name) const { return read_file(log_path(name)); }
+  std::string out() const { return dir_.file("out"); }
+
+  ChildProcess& start(const std::string& name, std::vector<std::string> argv) {
+    ProcessSpec spec;
+    spec.name = name;
+    spec.argv = std::move(argv);
+    spec.log_path = log_path(name);
+    children_.erase(name);
+    return children_.emplace(name, ChildProcess::start(spec)).first->second;
+  }
+  ChildProcess& learner(std::uint32_t domain, const std::vector<std::string>& extra) {
+    std::vector<std::string> argv = {kBin + "/learner/mact_learner", "-c", kConfig, "--domain",
+                                     std::to_string(domain), "-o", out(), "--eval-every", "100000000"};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return start("learner", argv);
+  }
+  ChildProcess& discriminator(std::uint32_t domain) {
+    return start("discriminator",
+                 {kBin + "/discriminator/mact_discriminator", "-c", kConfig, "--domain", std::to_string(domain)});
+  }
+  ChildProcess& actor(std::uint32_t domain, int id, const std::vector<std::string>& extra = {},
+                      const std::string& name = "") {
+    std::vector<std::string> argv = {kBin + "/actor/mact_actor", "-c", kConfig, "--domain", std::to_string(domain),
+                                     "--actor-id", std::to_string(id)};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return start(name.empty() ? "actor_" + std::to_string(id) : name, argv);
+  }
+  ChildProcess& child(const std::string& name) { return children_.at(name); }
+
+  /// The first match of `pattern` in a child's log, waiting up to `bound`.
+  std::optional<std::smatch> wait_for_log(const std::string& name, const std::string& pattern, milliseconds bound) {
+    const std::regex re(pattern);
+    std::optional<std::smatch> found;
+    std::string text;
+    wait_until([&] {
+      text = log(name);
+      std::smatch m;
+      if (!std::regex_search(text, m, re)) return false;
+      found = m;
+      return true;
+    }, bound);
+    if (found) {
+      // Copy the matches out of `text` before it goes.
+      logs_.push_back(text);
+      std::smatch m;
+      std::regex_search(logs_.back(), m, re);
+      return m;
+    }
+    ADD_FAILURE() << name << ": no '" << pattern << "' within " << bound.count() << " ms; log:\n" << text;
+    return std::nullopt;
+  }
+  static std::uint64_t number(const std::smatch& m, int k) { return std::stoull(m[k].str()); }
+
+  ScratchDir dir_{"mact_service_test"};
+  std::map<std::string, ChildProcess> children_;  // destroyed (stopped) before dir_
+  std::vector<std::string> logs_;
+};
+
+const char* kLearnerDone =
+    R"(done: (\d+) env steps, (\d+) updates, (\d+) chunks accepted of (\d+) \((\d+) undecodable, (\d+) refused by the buffer, (\d+) stale, (\d+) bad version\), (\d+) gaps, policy version (\d+).*; (\d+) betas applied, (\d+) new actor incarnations)";
+const char* kActorStopped = R"(stopped after (\d+) env steps, (\d+) chunks \((\d+) transitions\))";
+
+// Must-show (1) and (5): two actors, a learner and a discriminator for a fixed
+// amount of data: every chunk published is received, the policy versions only
+// increase, beta reaches the learner, and an actor started late gets the
+// newest policy at once.
+TEST_F(ServiceTest, TwoActorsLearnerAndDiscriminatorLoseNothing) {
+  constexpr std::uint32_t kDomain = 61;
+  Observer observer(kDomain);
+  // 2 actors x 1000 env steps x 10 agents = 20,000 transitions = the learner's budget.
+  learner(kDomain, {"-n", "2000"});
+  discriminator(kDomain);
+  actor(kDomain, 1, {"--max-env-steps", "1000"});
+  ASSERT_TRUE(observer.poll_until([&] { return observer.newest_version() >= 5; }, seconds(60)))
+      << "no policy version 5; learner log:\n" << log("learner");
+  const std::uint64_t version_before_late_actor = observer.newest_version();
+  actor(kDomain, 2, {"--max-env-steps", "1000"});
+  const auto first = wait_for_log("actor_2", R"(first policy, version (\d+))", seconds(30));
+  ASSERT_TRUE(first);
+  EXPECT_GE(number(*first, 1), version_before_late_actor) << "a late joiner gets the newest policy";
+
+  ASSERT_TRUE(observer.poll_until([&] { return !child("learner").running(); }, seconds(120)))
+      << log("learner");
+  EXPECT_EQ(process::exit_code(*child("learner").exit_status()), 0) << log("learner");
+  std::uint64_t published = 0, transitions = 0;
+  for (const std::string name : {"actor_1", "actor_2"}) {
+    const auto stopped = wait_for_log(name, kActorStopped, seconds(30));
+    ASSERT_TRUE(stopped);
+    EXPECT_EQ(number(*stopped, 1), 1000u) << name;
+    published += number(*stopped, 2);
+    transitions += number(*stopped, 3);
+  }
+  EXPECT_EQ(transitions, 20000u);
+  const auto done = wait_for_log("learner", kLearnerDone, seconds(5));
+  ASSERT_TRUE(done);
+  EXPECT_EQ(number(*done, 1), 2000u);
+  EXPECT_EQ(number(*done, 3), published) << "every chunk published is received and accepted";
+  EXPECT_EQ(number(*done, 4), published);
+  for (int k = 5; k <= 9; ++k) EXPECT_EQ(number(*done, k), 0u) << "drop or gap counter " << k;
+  EXPECT_GE(number(*done, 11), 1u) << "beta updates reach the learner";
+  EXPECT_GE(observer.versions().size(), 5u);
+  EXPECT_TRUE(strictly_increasing(observer.versions()));
+}
+
+mact::msg::TransitionChunk wire_chunk(std::uint32_t obs_dim, std::uint64_t episode, std::uint32_t first_step,
+                                      std::uint64_t version) {
+  mact::msg::TransitionChunk c;
+  c.actor_id(900);
+  c.incarnation(1);
+  c.agent_id(0);
+  c.episode_id(episode);
+  c.first_step(first_step);
+  c.obs_dim(obs_dim);
+  c.act_dim(2);
+  c.policy_version(version);
+  constexpr std::size_t kSteps = 10;
+  c.observations().assign(kSteps * obs_dim, 0.1f);
+  c.actions().assign(kSteps * 2, 0.2f);
+  c.rewards().assign(kSteps, 0.3f);
+  c.terminals().assign(kSteps, 0);
+  c.truncated(false);
+  c.last_next_observation().assign(obs_dim, 0.1f);
+  return c;
+}
+
+// Must-show (6): a sender of malformed chunks changes nothing but the drop
+// counters: one valid chunk is stored, every bad one is dropped by reason.
+TEST_F(ServiceTest, MalformedChunksChangeOnlyTheDropCounters) {
+  constexpr std::uint32_t kDomain = 62;
+  constexpr std::uint32_t kObs = 55;
+  Observer observer(kDomain);
+  learner(kDomain, {"-n", "1000000"});
+  ASSERT_TRUE(observer.poll_until([&] { return observer.newest_version() >= 1; }, seconds(30))) << log("learner");
+  dds::Writer<mact::msg::TransitionChunkPubSubType> writer(observer.participant(),
+                                                           dds::topic_name(dds::kTransitionsTopic),
+                                                           dds::kTransitionsQos.writer);
+  ASSERT_TRUE(writer.wait_for_readers(1, seconds(10)));
+
+  std::vector<mact::msg::TransitionChunk> sent;
+  sent.push_back(wire_chunk(kObs, 1, 0, 1));  // valid: 10 transitions
+  for (int k = 0; k < 3; ++k) sent.push_back(wire_chunk(54, 1, 10, 1));  // wrong obs dim
+  {
+    mact::msg::TransitionChunk absurd = wire_chunk(kObs, 1, 10, 1);
+    absurd.obs_dim(4'000'000'000u);  // claims 4e9 floats per observation
+    sent.push_back(absurd);
+  }
+  for (int k = 0; k < 2; ++k) {
+    mact::msg::TransitionChunk c = wire_chunk(kObs, 1, 10, 1);
+    c.actions().pop_back();  // sizes disagree with the dims
+    sent.push_back(c);
+  }
+  for (int k = 0; k < 2; ++k) {
+    mact::msg::TransitionChunk c = wire_chunk(kObs, 1, 10, 1);
+    c.observations()[7] = k == 0 ? std::numeric_limits<float>::quiet_NaN() : std::numeric_limits<float>::infinity();
+    sent.push_back(c);
+  }
+  {
+    mact::msg::TransitionChunk c = wire_chunk(kObs, 1, 10, 1);
+    c.terminals()[3] = 1;  // terminal before the last step
+    sent.push_back(c);
+  }
+  for (int k = 0; k < 2; ++k) sent.push_back(wire_chunk(kObs, 1, 10, 1'000'000'000'000ULL));  // never published
+  sent.push_back(wire_chunk(kObs, 1, 0, 1));  // the valid chunk again: a duplicate
+  for (const auto& c : sent) ASSERT_TRUE(writer.write(c));
+  ASSERT_TRUE(writer.wait_for_acknowledgments(seconds(10)));
+
+  const auto matches = [&] {
+    const auto& s = observer.learner();
+    return s && s->chunks_received() == sent.size();
+  };
+  ASSERT_TRUE(observer.poll_until(matches, seconds(20))) << log("learner");
+  const mact::msg::LearnerStats s = *observer.learner();
+  EXPECT_EQ(s.buffer_transitions(), 10u);
+  EXPECT_EQ(s.dropped_bad_dims(), 4u);
+  EXPECT_EQ(s.dropped_bad_size(), 2u);
+  EXPECT_EQ(s.dropped_non_finite(), 2u);
+  EXPECT_EQ(s.dropped_bad_terminal(), 1u);
+  EXPECT_EQ(s.dropped_bad_version(), 2u);
+  EXPECT_EQ(s.dropped_out_of_order(), 1u);
+  EXPECT_EQ(s.dropped_stale(), 0u);
+  EXPECT_EQ(s.updates(), 0u) << "nothing to train on below learning_starts";
+  ChildProcess& l = child("learner");
+  ASSERT_TRUE(l.signal(SIGINT));
+  const auto status = l.wait_for_exit(seconds(30));
+  ASSERT_TRUE(status);
+  EXPECT_EQ(process::exit_code(*status), 0) << log("learner");
+}
+
+// Must-show (2), (3), (4): kill -9 the discriminator (the learner keeps the
+// last beta and says how old it is), an actor (restarted with the same id, its
+// new incarnation is accepted) and the learner, after a checkpoint and with a
+// half-written one beside it (it resumes, versions continue, the actors stay
+// up and step again).
+TEST_F(ServiceTest, SurvivesKilledProcesses) {
+  constexpr std::uint32_t kDomain = 63;
+  Observer observer(kDomain);
+  const std::vector<std::string> learner_args = {"-n", "1000000", "--checkpoint-every", "400"};
+  learner(kDomain, learner_args);
+  discriminator(kDomain);
+  actor(kDomain, 1);
+  actor(kDomain, 2);
+  const std::string checkpoint = out() + "/learner_checkpoint.bin";
+  ASSERT_TRUE(observer.poll_until([&] { return std::filesystem::exists(checkpoint); }, seconds(90)))
+      << log("learner");
+
+  // (4) The discriminator goes: beta stays, its age grows.
+  ASSERT_TRUE(observer.poll_until([&] { return observer.learner() && observer.learner()->beta_version() > 0; },
+                                  seconds(20)));
+  ASSERT_TRUE(child("discriminator").signal(SIGKILL));
+  ASSERT_TRUE(child("discriminator").wait_for_exit(seconds(5)));
+  // A stats sample written before the kill may still be on its way: the
+  // last beta is the one the learner holds 1.5 s (1.5 stats periods) later.
+  std::this_thread::sleep_for(milliseconds(1500));
+  observer.poll();
+  const std::uint64_t beta_version = observer.learner()->beta_version();
+  const std::uint64_t updates = observer.learner()->updates();
+  ASSERT_TRUE(observer.poll_until([&] { return observer.learner()->beta_age_seconds() >= 4.0f; }, seconds(20)))
+      << "beta age " << observer.learner()->beta_age_seconds() << " s, beta version "
+      << observer.learner()->beta_version() << " (was " << beta_version << "), updates " << observer.learner()->updates()
+      << " (was " << updates << "); learner log:\n" << log("learner");
+  EXPECT_EQ(observer.learner()->beta_version(), beta_version);
+  EXPECT_GT(observer.learner()->beta(), 0.0f);
+  EXPECT_GT(observer.learner()->updates(), updates) << "the learner trains on without the discriminator";
+
+  // (3) kill -9 an actor, restart it with the same id.
+  ASSERT_TRUE(child("actor_2").signal(SIGKILL));
+  ASSERT_TRUE(child("actor_2").wait_for_exit(seconds(5)));
+  actor(kDomain, 2, {}, "actor_2_again");
+  ASSERT_TRUE(wait_for_log("actor_2_again", R"(first policy, version (\d+))", seconds(30)));
+
+  // (2) kill -9 the learner, leave a half-written checkpoint as a kill during the write does.
+  ASSERT_TRUE(observer.poll_until([&] { return observer.learner()->checkpoints_written() >= 2; }, seconds(60)));
+  ASSERT_TRUE(child("learner").signal(SIGKILL));
+  ASSERT_TRUE(child("learner").wait_for_exit(seconds(5)));
+  observer.poll();
+  const std::uint64_t version_before = observer.newest_version();
+  std::ofstream(checkpoint + ".tmp", std::ios::binary) << "MACTLRN half-written garbage";
+  const std::uint64_t steps_before = observer.actor(1)->env_steps();
+  learner(kDomain, learner_args);
+  const auto resumed = wait_for_log("learner", R"(resumed from .* next version (\d+))", seconds(60));
+  ASSERT_TRUE(resumed);
+  EXPECT_GT(number(*resumed, 1), version_before) << "versions continue above any published before the kill";
+  ASSERT_TRUE(observer.poll_until([&] { return observer.newest_version() > version_before + 2; }, seconds(60)));
+  EXPECT_TRUE(strictly_increasing(observer.versions()));
+  ASSERT_TRUE(observer.poll_until([&] { return observer.actor(1)->env_steps() > steps_before + 2000; }, seconds(60)))
+      << "actor 1 steps again for the restarted learner; actor 1 log:\n" << log("actor_1") << "\nlearner log:\n"
+      << log("learner");
+  EXPECT_TRUE(child("actor_1").running()) << "the actors never went down";
+
+  ChildProcess& l = child("learner");
+  ASSERT_TRUE(l.signal(SIGINT));
+  ASSERT_TRUE(l.wait_for_exit(seconds(60)));
+  const auto done = wait_for_log("learner", kLearnerDone, seconds(5));
+  ASSERT_TRUE(done);
+  for (int k = 5; k <= 8; ++k) EXPECT_EQ(number(*done, k), 0u) << "drop counter " << k;
+  EXPECT_GE(number(*done, 12), 40u) << "the restarted actor's 40 agents start new sequences";
+}
+
+// Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)
+// counts the episodes and stats the service publishes, under the plain names
+// and, with service.ros2_names, the ROS 2 names.
+TEST_F(ServiceTest, CycloneReaderCountsStatsAndEpisodes) {
+  constexpr std::uint32_t kDomain = 65;
+  learner(kDomain, {"-n", "1000000", "--ros2-names"});
+  actor(kDomain, 1, {"--ros2-names"});
+  const std::string count = kBin + "/tests/interop/cyclone_count";
+  const std::string d = std::to_string(kDomain);
+  struct Reader {
+    std::string name, topic, type, count;
+    bool ros2;
+  };
+  const std::vector<Reader> readers = {
+      {"cyclone_episodes", "mact/episodes", "episode", "4", false},
+      {"cyclone_ros2_episodes", "rt/mact/episodes", "episode", "4", true},
+      {"cyclone_learner_stats", "mact/learner_stats", "learner_stats", "5", false},
+      {"cyclone_ros2_learner_stats", "rt/mact/learner_stats", "learner_stats", "5", true},
+      {"cyclone_ros2_actor_stats", "rt/mact/actor_stats", "actor_stats", "5", true},
+  };
+  for (const Reader& r : readers) {
+    std::vector<std::string> argv = {count, "--topic", r.topic, "--type", r.type, "--domain", d,
+                                     "--count", r.count, "--timeout", "90"};
+    if (r.ros2) argv.push_back("--ros2");
+    start(r.name, argv);
+  }
+  for (const Reader& r : readers) {
+    ChildProcess& c = child(r.name);
+    const auto status = c.wait_for_exit(seconds(120));
+    ASSERT_TRUE(status) << r.name;
+    EXPECT_EQ(process::exit_code(*status), 0) << r.name << ":\n" << log(r.name);
+    const auto received = wait_for_log(r.name, R"(received=(\d+))", seconds(1));
+    ASSERT_TRUE(received) << r.name;
+    EXPECT_GE(number(*received, 1), std::stoull(r.count)) << r.name;
+  }
+}
+
+}  // namespace
+}  // namespace mact
