@@ -28,12 +28,16 @@ int main(int argc, char** argv) {
   std::int64_t max_env_steps = 0;
   std::int64_t num_arenas = -1;
   std::int64_t chunk_length = -1;
+  bool ros2_names = false;
+  bool synthetic = false;
   app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
   app.add_option("--actor-id", actor_id, "this actor's id, unique on the domain (>= 1)")->capture_default_str();
   app.add_option("--incarnation", incarnation, "override: incarnation (default: from the clock, grows on restart)");
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");
   app.add_option("--arenas", num_arenas, "override: arenas (num_arenas)");
   app.add_option("--chunk-length", chunk_length, "override: steps per chunk (service.chunk_length)");
+  app.add_flag("--synthetic", synthetic, "benchmark: resend pre-built chunks instead of stepping the arenas");
+  app.add_flag("--ros2-names", ros2_names, "override: also publish episodes and stats under ROS 2 names");
   app.add_option("--max-env-steps", max_env_steps, "stop after this many env steps (0: until SIGINT/SIGTERM)")
       ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
@@ -47,6 +51,8 @@ int main(int argc, char** argv) {
     if (num_arenas > 0) config.rollout.num_arenas = static_cast<int>(num_arenas);
     if (chunk_length > 0) config.rollout.chunk_length = static_cast<int>(chunk_length);
     config.max_env_steps = max_env_steps;
+    if (ros2_names) config.service.ros2_names = true;
+    config.synthetic = synthetic;
     config.validate();
     mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());
     mact::actor::ActorService service(config);

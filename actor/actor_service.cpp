@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <deque>
@@ -93,6 +94,7 @@ void ActorService::run() {
                rollout_config.chunk_length, sc.domain);
 
   std::optional<common::GaussianPolicy> policy;
+  std::vector<double> swap_latency_ms;
   std::uint64_t newest_seen = 0;
   mact::msg::Policy policy_msg;
   mact::msg::Episode episode_msg;
@@ -127,6 +129,9 @@ void ActorService::run() {
     }
     policy = std::move(*received);
     counters_.policy_version = policy_msg.version();
+    // Publish-to-applied latency (both stamps from this host's system clock
+    // when the learner runs here).
+    swap_latency_ms.push_back(static_cast<double>(dds::now_ns() - policy_msg.stamp_ns()) * 1e-6);
     ++counters_.policies_applied;
   };
 
@@ -183,15 +188,47 @@ void ActorService::run() {
   while (!stop_.load() && chunk_writer.matched_readers() == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  // Benchmark mode: one chunk per agent, built once by stepping the arenas.
+  std::vector<mact::msg::TransitionChunk> templates;
+  std::int64_t synthetic_round = 1;
+  if (config_.synthetic) {
+    while (templates.size() < static_cast<std::size_t>(rollout.total_agents())) {
+      rollout.act_random(rng);
+      rollout.step(0);
+      for (const common::TransitionChunk& chunk : rollout.ready_chunks()) {
+        templates.emplace_back();
+        dds::to_msg(chunk, templates.back());
+      }
+      rollout.clear_ready();
+    }
+    spdlog::info("actor {}: synthetic: resending {} pre-built chunks of {} steps", rollout_config.actor_id,
+                 templates.size(), rollout_config.chunk_length);
+  }
+
   while (!stop_.load()) {
     if (config_.max_env_steps > 0 && counters_.env_steps >= config_.max_env_steps) break;
     take_policy();  // between steps: a swap never happens mid-step
     flush();
     if (pending.size() >= kMaxPendingChunks) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
+      // Wait up to 2 ms, but wake at once for a new policy (hot swap latency).
       const auto t0 = Clock::now();
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      if (policy_reader.wait_for_data(std::chrono::milliseconds(2))) take_policy();
       counters_.throttled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      const auto now = Clock::now();
+      if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+      continue;
+    }
+    if (config_.synthetic) {
+      // Benchmark mode: the same chunks again, as the next steps of each agent.
+      for (const mact::msg::TransitionChunk& t : templates) {
+        pending.push_back(t);
+        pending.back().first_step(static_cast<std::uint32_t>(synthetic_round * rollout_config.chunk_length));
+        pending.back().policy_version(counters_.policy_version);
+      }
+      ++synthetic_round;
+      counters_.env_steps += static_cast<std::int64_t>(rollout.num_arenas()) * rollout_config.chunk_length;
+      flush();
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
       continue;
@@ -235,7 +272,7 @@ void ActorService::run() {
   }
   publish_stats(Clock::now());
   // Hand over what is still pending, then let the learner acknowledge it.
-  const auto give_up = Clock::now() + std::chrono::seconds(2);
+  const auto give_up = Clock::now() + std::chrono::seconds(10);
   while (!pending.empty() && Clock::now() < give_up) {
     flush();
     if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -246,6 +283,14 @@ void ActorService::run() {
   spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}",
                rollout_config.actor_id, counters_.env_steps, counters_.chunks_published,
                counters_.transitions_published, counters_.episodes, counters_.policy_version);
+  if (swap_latency_ms.size() > 1) {
+    // The first policy may have waited in the learner's history (transient local): not a swap.
+    std::vector<double> swaps(swap_latency_ms.begin() + 1, swap_latency_ms.end());
+    std::sort(swaps.begin(), swaps.end());
+    auto quantile = [&](double q) { return swaps[static_cast<std::size_t>(q * static_cast<double>(swaps.size() - 1))]; };
+    spdlog::info("actor {}: policy publish -> applied: p50 {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms over {} swaps",
+                 rollout_config.actor_id, quantile(0.5), quantile(0.99), swaps.back(), swaps.size());
+  }
 }
 
 }  // namespace mact::actor

@@ -33,6 +33,9 @@ struct ActorServiceConfig {
   common::dds::ServiceConfig service;
   /// Stop after this many env steps (0: run until stopped); for tests and benchmarks.
   std::int64_t max_env_steps = 0;
+  /// Benchmark mode: after one chunk per agent, resend those chunks (as later
+  /// steps) as fast as the learner takes them, without stepping the arenas.
+  bool synthetic = false;
 
   void validate() const;
 };

@@ -1,9 +1,8 @@
 #pragma once
 /// The discriminator process (DESIGN.md): its own continuous-transition
 /// buffer fed from mact/transitions through the same reliable reader the
-/// learner uses (it takes every chunk at once, so it never holds the actors
-/// back; a best-effort reader would, in Fast DDS 2.9, let a keep-all writer
-/// discard samples the learner has not received - measured, docs/CLUSTER.md), the
+/// learner uses (it takes every chunk at once, so it holds the actors back
+/// only if it dies: until its 3 s lease ends), the
 /// DiscriminatorCore stepped once per `discriminator_every` learner updates
 /// (read from mact/learner_stats, as the in-process trainer does it, at most
 /// service.discriminator_steps_per_second), and beta published on mact/beta

@@ -23,7 +23,9 @@ int main(int argc, char** argv) {
                "checkpoint, exit 0."};
   std::string config_path = "deploy/configs/train_10.yaml";
   std::string output_dir, algorithm;
-  std::int64_t domain = -1, env_steps = -1, seed = -1, eval_every = -1;
+  std::int64_t domain = -1, env_steps = -1, seed = -1, eval_every = -1, checkpoint_every = -1;
+  bool ros2_names = false;
+  double updates_per_env_step = -1.0;
   app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
   app.add_option("-o,--out", output_dir, "override: output folder");
   app.add_option("-a,--algorithm", algorithm, "override: sac | mact");
@@ -31,6 +33,9 @@ int main(int argc, char** argv) {
   app.add_option("-n,--env-steps", env_steps, "override: env-step budget");
   app.add_option("-s,--seed", seed, "override: run seed");
   app.add_option("--eval-every", eval_every, "override: env steps between evaluations");
+  app.add_option("--checkpoint-every", checkpoint_every, "override: updates between checkpoints (service.checkpoint_every)");
+  app.add_option("--updates-per-env-step", updates_per_env_step, "override: SAC updates per env step (the rate limiter's target)");
+  app.add_flag("--ros2-names", ros2_names, "override: also publish stats under ROS 2 names (service.ros2_names)");
   CLI11_PARSE(app, argc, argv);
   try {
     mact::learner::TrainerConfig config = mact::learner::load_trainer_config(config_path);
@@ -40,6 +45,9 @@ int main(int argc, char** argv) {
     if (env_steps >= 0) config.env_steps = env_steps;
     if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
     if (eval_every >= 0) config.eval_every = eval_every;
+    if (checkpoint_every >= 0) config.service.checkpoint_every = static_cast<int>(checkpoint_every);
+    if (ros2_names) config.service.ros2_names = true;
+    if (updates_per_env_step > 0) config.updates_per_env_step = updates_per_env_step;
     config.validate();
     mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());
     mact::learner::LearnerService service(config);

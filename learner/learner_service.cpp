@@ -186,6 +186,8 @@ void LearnerService::run() {
   bool have_beta = state.beta_version > 0;
   bool inserts_waiting = false;
   bool updates_waiting = false;
+  auto first_accept = start;
+  auto last_accept = start;
   float last_energy = 0.0f;
 
   auto publish_policy = [&] {
@@ -287,6 +289,8 @@ void LearnerService::run() {
       }
       ++counters_.chunks_received;
       if (core.ingest(chunk) == IngestStatus::kAccepted) {
+        if (counters_.chunks_accepted == 0) first_accept = Clock::now();
+        last_accept = Clock::now();
         ++counters_.chunks_accepted;
         limiter.inserted(chunk.steps());
         state.env_steps = limiter.inserts() / agents;
@@ -329,6 +333,12 @@ void LearnerService::run() {
   publish_stats(Clock::now());
   policy_writer.wait_for_acknowledgments(std::chrono::seconds(1));
   const common::BufferCounters& b = core.buffer().counters();
+  const double ingest_seconds = std::chrono::duration<double>(last_accept - first_accept).count();
+  if (ingest_seconds > 0) {
+    spdlog::info("learner: ingest: {} transitions in {:.2f} s from the first accepted chunk to the last = {:.0f} "
+                 "transitions/s", b.steps_accepted, ingest_seconds,
+                 static_cast<double>(b.steps_accepted) / ingest_seconds);
+  }
   spdlog::info("learner: done: {} env steps, {} updates, {} chunks accepted of {} ({} undecodable, {} refused by "
                "the buffer, {} stale, {} bad version), {} gaps, policy version {}, {:.0f} s; wrote {}/curve.csv, "
                "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations",

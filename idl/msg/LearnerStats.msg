@@ -20,7 +20,7 @@ float32 policy_lag              # mean versions behind of received transitions
 int64 stamp_ns                  # system clock, ns since the Unix epoch
 uint32 incarnation              # of the learner (grows on each restart from a checkpoint)
 uint64 beta_version             # newest mact/beta applied (0: none yet, the configured default)
-float32 beta_age_seconds        # since beta last changed; < 0 when no beta was ever received
+float32 beta_age_seconds        # since the last mact/beta sample; < 0 when none was ever received
 float32 mean_q
 float32 entropy
 float32 updates_per_transition  # updates / transitions accepted so far (rate limiter's ratio)
