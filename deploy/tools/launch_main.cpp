@@ -9,7 +9,9 @@
 #include <iostream>
 
 #include "common/util/config_error.h"
+#include "common/dds/profiles.h"
 #include "deploy/tools/cluster_launcher.h"
+#include "deploy/tools/monitor.h"
 
 namespace {
 
@@ -74,10 +76,14 @@ int main(int argc, char** argv) {
     }
     install_signal_handlers();
     mact::launch::ClusterLauncher launcher(config);
-    // PROGRESS HOOK: the live progress line (from the mact/learner_stats and
-    // mact/actor_stats topics, read by the stats monitor) goes here, through
-    // launcher.set_progress_hook(...). It is called about once a second from
-    // the main loop; until then the default line counts children and restarts.
+    // The live progress line: the cluster as its DDS domain shows it.
+    mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());
+    mact::launch::Monitor monitor(static_cast<std::uint32_t>(config.domain), "mact/");
+    launcher.set_progress_hook([&monitor](const mact::launch::ClusterStatus& status) {
+      monitor.poll();
+      spdlog::info("{} | {}", mact::launch::default_progress_line(status),
+                   monitor.state().progress_line(std::chrono::steady_clock::now()));
+    });
     launcher.start();
     return launcher.run(g_stop_requested, g_hurry);
   } catch (const mact::common::ConfigError& e) {

@@ -12,3 +12,6 @@ mact_add_test(NAME launch_test SOURCES launch_test.cpp
 target_compile_definitions(launch_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MACT_LAUNCH="$<TARGET_FILE:mact_launch>")
 add_dependencies(launch_test mact_launch)
+
+# Unit: the monitor's view of the cluster (no DDS).
+mact_add_test(NAME monitor_test SOURCES monitor_test.cpp LIBS mact::monitor LABEL unit TIMEOUT 60)

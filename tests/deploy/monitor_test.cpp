@@ -1,0 +1,83 @@
+#include "deploy/tools/monitor.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace mact::launch {
+namespace {
+
+using Clock = MonitorState::Clock;
+using std::chrono::seconds;
+
+ActorView actor(std::uint32_t id, std::uint32_t incarnation, std::uint64_t steps, float rate) {
+  ActorView a;
+  a.actor_id = id;
+  a.incarnation = incarnation;
+  a.env_steps = steps;
+  a.env_steps_per_second = rate;
+  return a;
+}
+
+TEST(MonitorStateTest, CountsStepsOverIncarnationsAndMarksSilentActors) {
+  MonitorState state(seconds(3));
+  const Clock::time_point t0 = Clock::now();
+  state.on_actor(actor(1, 10, 5000, 400), t0);
+  state.on_actor(actor(2, 20, 3000, 300), t0);
+  state.on_actor(actor(2, 21, 100, 250), t0 + seconds(2));  // actor 2 restarted: its old steps still count
+  EXPECT_EQ(state.total_env_steps(), 8100u);
+  EXPECT_TRUE(state.actor_alive(1, t0 + seconds(3)));
+  EXPECT_FALSE(state.actor_alive(1, t0 + seconds(4)));
+  EXPECT_TRUE(state.actor_alive(2, t0 + seconds(4)));
+  EXPECT_FLOAT_EQ(state.env_steps_per_second(t0 + seconds(4)), 250.0f);
+  const std::string table = state.table(t0 + seconds(4));
+  EXPECT_NE(table.find("SILENT"), std::string::npos) << table;
+  EXPECT_NE(table.find("no stats yet"), std::string::npos) << table;
+  EXPECT_NE(state.progress_line(t0 + seconds(4)).find("actors 1/2"), std::string::npos);
+}
+
+TEST(MonitorStateTest, SuccessOfTheLastEpisodesAndTheCurve) {
+  MonitorState state;
+  EXPECT_FALSE(state.recent_success());
+  for (int k = 0; k < 100; ++k) {
+    state.on_episode(EpisodeView{1, static_cast<std::uint64_t>(1000 * (k + 1)), k >= 80, 0, 1.0f});
+  }
+  ASSERT_TRUE(state.recent_success(50));
+  EXPECT_DOUBLE_EQ(*state.recent_success(50), 20.0 / 50.0);
+  EXPECT_DOUBLE_EQ(*state.recent_success(10), 1.0);
+  const std::string path = (std::filesystem::temp_directory_path() / "mact_monitor_test_curve.csv").string();
+  state.write_curve_csv(path, 20);
+  std::ifstream in(path);
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "env_steps,success_rate,mean_return,episodes");
+  std::vector<std::string> rows;
+  while (std::getline(in, row)) rows.push_back(row);
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0], "20000,0,1,20");
+  EXPECT_EQ(rows[4], "100000,1,1,100");
+  std::filesystem::remove(path);
+}
+
+TEST(MonitorStateTest, LearnerLineShowsBetaAgeAndWaiting) {
+  MonitorState state;
+  LearnerView l;
+  l.updates = 1234;
+  l.updates_per_second = 500;
+  l.beta = 0.5f;
+  l.beta_age_seconds = -1;
+  l.inserts_waiting = true;
+  l.dropped = 7;
+  const Clock::time_point t0 = Clock::now();
+  state.on_learner(l, t0);
+  const std::string table = state.table(t0);
+  EXPECT_NE(table.find("no discriminator seen"), std::string::npos) << table;
+  EXPECT_NE(table.find("actors wait"), std::string::npos) << table;
+  EXPECT_NE(table.find("dropped 7"), std::string::npos) << table;
+  EXPECT_NE(state.progress_line(t0).find("updates 1234 (500/s)"), std::string::npos) << state.progress_line(t0);
+}
+
+}  // namespace
+}  // namespace mact::launch
