@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The main job: install, build, run the simulator once with a go-to-goal
-# controller, then train MACT on the 10-agent scenario in one process and
-# evaluate it beside APF and ORCA (curve, policy and tables in runs/quickstart/).
-# Extra arguments go to mact_train (e.g. --env-steps 50000 --seed 2).
+# controller, then train MACT on the 10-agent scenario on a local cluster
+# (mact_launch: learner, discriminator and two actors over DDS on this
+# machine) and evaluate it beside APF and ORCA (curve, policy and tables in
+# runs/quickstart/). Extra arguments go to mact_launch (e.g. --actors 3).
 case "${1:-}" in -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,10 +12,12 @@ bash deploy/build.sh
 BUILD_DIR=${MACT_BUILD_DIR:-build}
 echo "== simulator: go-to-goal controller, 10 agents, 5 episodes"
 "$BUILD_DIR/actor/mact_simulate" --config deploy/configs/scenario_10.yaml --episodes 5
-echo "== training MACT (deploy/configs/train_10.yaml); Ctrl-C stops early and still writes results"
-"$BUILD_DIR/learner/mact_train" --config deploy/configs/train_10.yaml --out runs/quickstart "$@"
+echo "== training MACT on a local cluster (deploy/configs/cluster_10.yaml -> train_10.yaml); Ctrl-C stops early and still writes results"
+# A checkpoint left by an earlier run would be resumed: start afresh.
+rm -f runs/quickstart/learner_checkpoint.bin
+"$BUILD_DIR/deploy/tools/mact_launch" --config deploy/configs/cluster_10.yaml --output-dir runs/quickstart "$@"
 deploy/plot_curves.sh runs/quickstart/curve_success.png success_rate "mact=runs/quickstart/curve.csv"
 echo "== evaluating the trained policy beside APF and ORCA on 50 evaluation seeds"
 "$BUILD_DIR/actor/mact_evaluate" --policy apf --policy orca --policy mact=runs/quickstart/policy.bin \
   --scenario deploy/configs/scenario_10.yaml --episodes 50 --trajectory 0 --out runs/quickstart/eval
-echo "== done: runs/quickstart/{curve.csv,policy.bin,checkpoint.bin,curve_success.png} and runs/quickstart/eval/"
+echo "== done: runs/quickstart/{curve.csv,policy.bin,checkpoint.bin,curve_success.png}, logs/ and runs/quickstart/eval/"

@@ -9,5 +9,7 @@ output_dir: runs/cluster_10
 domain: 0
 learner: {config: deploy/configs/train_10.yaml}
 discriminator: {config: deploy/configs/train_10.yaml, enabled: true}
-actors: {count: 2, config: deploy/configs/train_10.yaml}
+# Two actors of 2 arenas each: the 4 arenas of train_10.yaml's num_arenas, as the
+# in-process trainer steps them (so the two train on the same data shape).
+actors: {count: 2, config: deploy/configs/train_10.yaml, extra_args: [--arenas, '2']}
 restart: {policy: on_failure, max_restarts: 3}
