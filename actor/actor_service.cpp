@@ -211,9 +211,10 @@ void ActorService::run() {
     flush();
     if (pending.size() >= kMaxPendingChunks) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
-      // Wait up to 2 ms, but wake at once for a new policy (hot swap latency).
+      // Wait 1 ms (a slot frees as soon as the learner takes a chunk), but
+      // wake at once for a new policy (hot swap latency).
       const auto t0 = Clock::now();
-      if (policy_reader.wait_for_data(std::chrono::milliseconds(2))) take_policy();
+      if (policy_reader.wait_for_data(std::chrono::milliseconds(1))) take_policy();
       counters_.throttled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
       const auto now = Clock::now();
       if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
