@@ -88,6 +88,8 @@ void ActorService::run() {
                                                                    dds::kStatsQos.writer, sc.ros2_names);
   dds::Reader<mact::msg::PolicyPubSubType> policy_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kPolicyTopic), dds::kPolicyQos.reader);
+  dds::Reader<mact::msg::LearnerStatsPubSubType> learner_stats_reader(
+      participant, dds::topic_name(sc.topic_prefix, dds::kLearnerStatsTopic), dds::kStatsQos.reader);
 
   spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}",
                rollout_config.actor_id, rollout_config.incarnation, rollout.num_arenas(), rollout.agents_per_arena(),
@@ -138,8 +140,20 @@ void ActorService::run() {
   // Chunks wait here while the learner cannot take them (its history is
   // full, or no learner is matched: written then, they would reach no one).
   std::deque<mact::msg::TransitionChunk> pending;
+  // The learner asks actors to pause while its staging is above its
+  // high-water mark (mact/learner_stats.inserts_waiting); a pause older than
+  // 2 s is ignored (lost stats, or the learner gone), and DDS's reliable
+  // backpressure still holds.
+  bool learner_paused = false;
+  auto pause_seen = Clock::now();
+  mact::msg::LearnerStats learner_stats_msg;
   auto learner_present = [&] {
-    return policy_reader.matched_writers() > 0 && chunk_writer.matched_readers() > 0;
+    while (learner_stats_reader.take(learner_stats_msg)) {
+      learner_paused = learner_stats_msg.inserts_waiting();
+      pause_seen = Clock::now();
+    }
+    if (learner_paused && Clock::now() - pause_seen > std::chrono::seconds(2)) learner_paused = false;
+    return !learner_paused && policy_reader.matched_writers() > 0 && chunk_writer.matched_readers() > 0;
   };
   auto flush = [&] {
     while (!pending.empty() && learner_present() && chunk_writer.write(pending.front())) {

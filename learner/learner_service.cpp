@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <deque>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -28,6 +29,11 @@
 namespace mact::learner {
 
 namespace {
+
+// Chunks taken from DDS, not yet in the buffer: above the high-water mark
+// actors are asked to pause; at the maximum the learner stops taking.
+constexpr std::size_t kStagingHighWater = 256;
+constexpr std::size_t kStagingMax = 2048;
 
 constexpr char kLearnerMagic[8] = "MACTLRN";
 constexpr std::uint32_t kLearnerFormatVersion = 1;
@@ -173,7 +179,7 @@ void LearnerService::run() {
       participant, sc.topic_prefix, dds::kLearnerStatsTopic, dds::kStatsQos.writer, sc.ros2_names);
 
   mact::msg::TransitionChunk chunk_msg;
-  common::TransitionChunk chunk;
+  std::deque<common::TransitionChunk> staging;
   mact::msg::Policy policy_msg;
   mact::msg::Beta beta_msg;
   mact::msg::LearnerStats stats_msg;
@@ -205,7 +211,9 @@ void LearnerService::run() {
     save_service_checkpoint(ckpt, state, core, sc.checkpoint_buffer);
     ++counters_.checkpoints_written;
   };
+  std::int64_t last_eval_env_steps = -1;
   auto evaluate_now = [&] {
+    last_eval_env_steps = state.env_steps;
     CurvePoint p = run.evaluate(config_.scenario, eval_policy, state.env_steps, core.updates());
     p.beta = config_.algorithm == Algorithm::kMact ? core.beta() : 0.0;
     p.energy = last_energy;
@@ -276,17 +284,26 @@ void LearnerService::run() {
       ++counters_.betas_applied;
     }
 
+    // Take every chunk DDS holds into staging at once, so that the reader's
+    // history never sits full (Fast DDS scans a full history on every
+    // re-sent sample: docs/BENCHMARKS.md); the rate limiter gates staging ->
+    // buffer, and actors pause while staging is above its high-water mark
+    // (mact/learner_stats.inserts_waiting). At kStagingMax the learner stops
+    // taking and DDS's own backpressure holds the actors.
     int taken = 0;
-    inserts_waiting = !limiter.can_insert();
-    while (taken < 64 && limiter.can_insert() && chunk_reader.take(chunk_msg)) {
+    while (taken < 256 && staging.size() < kStagingMax && chunk_reader.take(chunk_msg)) {
       ++taken;
+      common::TransitionChunk& chunk = staging.emplace_back();
       const dds::DecodeStatus decoded = dds::from_msg(chunk_msg, chunk);
       if (decoded != dds::DecodeStatus::kOk) {
+        staging.pop_back();
         ++counters_.chunks_undecodable;
         ++dropped[static_cast<std::size_t>(decoded == dds::DecodeStatus::kBadDims ? common::ChunkStatus::kBadDims
                                                                                    : common::ChunkStatus::kBadSize)];
-        continue;
       }
+    }
+    while (!staging.empty() && limiter.can_insert()) {
+      const common::TransitionChunk& chunk = staging.front();
       ++counters_.chunks_received;
       if (core.ingest(chunk) == IngestStatus::kAccepted) {
         if (counters_.chunks_accepted == 0) first_accept = Clock::now();
@@ -295,7 +312,14 @@ void LearnerService::run() {
         limiter.inserted(chunk.steps());
         state.env_steps = limiter.inserts() / agents;
       }
+      staging.pop_front();
     }
+    const bool was_waiting = inserts_waiting;
+    // Hysteresis: pause above the high-water mark, go on below half of it.
+    if (staging.size() > kStagingHighWater) inserts_waiting = true;
+    if (staging.size() < kStagingHighWater / 2) inserts_waiting = false;
+    // Tell the actors at once when they must pause or may go on.
+    if (inserts_waiting != was_waiting) publish_stats(Clock::now());
 
     int updated = 0;
     updates_waiting = !limiter.can_update() && core.can_update();
@@ -306,7 +330,7 @@ void LearnerService::run() {
       if (core.updates() % sc.policy_every == 0) publish_policy();
       if (core.updates() % sc.checkpoint_every == 0) checkpoint();
     }
-    if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(2));
+    if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(1));
 
     if (state.env_steps >= state.next_eval) {
       evaluate_now();
@@ -325,7 +349,7 @@ void LearnerService::run() {
                    inserts_waiting ? "  (actors wait)" : "", updates_waiting ? "  (updates wait)" : "");
     }
   }
-  evaluate_now();
+  if (last_eval_env_steps != state.env_steps) evaluate_now();
   publish_policy();
   checkpoint();
   core.sac().policy().save(config_.output_dir + "/policy.bin");

@@ -79,7 +79,7 @@
     <data_writer profile_name="mact_transitions_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -91,7 +91,7 @@
     <data_reader profile_name="mact_transitions_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1</max_instances><max_samples_per_instance>1024</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>

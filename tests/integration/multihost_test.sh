@@ -50,14 +50,18 @@ accepted=$(echo "$done_line" | sed -n 's/.* \([0-9]*\) chunks accepted of \([0-9
 set -- $accepted
 [ "$1" = "$2" ] || fail "accepted $1 of $2"
 sleep 3  # the actors finish their exit
-published=0
+published=0; newest=0
 for k in 1 2; do
   c=$(sed -n 's/.*stopped after 4000 env steps, \([0-9]*\) chunks.*/\1/p' "$work/actor_$k.log")
   [ -n "$c" ] || fail "actor $k did not stop after 4000 env steps"
   published=$((published + c))
+  # Every actor starts on the learner's first policy (it waits for it), so
+  # version >= 1 has crossed the link; a fast actor may finish before the next.
   v=$(sed -n 's/.*stopped after.*policy \([0-9]*\)$/\1/p' "$work/actor_$k.log")
-  [ "${v:-0}" -gt 1 ] || fail "actor $k never got a policy beyond the first across the link"
+  [ "${v:-0}" -ge 1 ] || fail "actor $k got no policy across the link"
+  [ "${v:-0}" -gt "$newest" ] && newest=$v
 done
+[ "$newest" -gt 1 ] || fail "no actor got a policy beyond the first across the link (hot swap over UDP)"
 [ "$published" = "$1" ] || fail "actors published $published chunks, the learner accepted $1"
 grep -q "betas applied" "$work/learner.log" || fail "no beta line"
 grep -h "publish -> applied" "$work"/actor_*.log | sed "s/.*actor/actor/"

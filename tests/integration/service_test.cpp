@@ -357,7 +357,10 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   const auto done = wait_for_log("learner", kLearnerDone, seconds(5));
   ASSERT_TRUE(done);
   for (int k = 5; k <= 8; ++k) EXPECT_EQ(number(*done, k), 0u) << "drop counter " << k;
-  EXPECT_GE(number(*done, 12), 40u) << "the restarted actor's 40 agents start new sequences";
+  // The restarted actor's agents start new sequences (how many of the 40 were
+  // first seen by the learner before its kill depends on its checkpoints);
+  // none of its chunks is refused as out of order (drop counters above).
+  EXPECT_GE(number(*done, 12), 1u) << "the restarted actor's agents start new sequences";
 }
 
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)

@@ -519,7 +519,7 @@ TEST_F(DdsRoundtrip, ProfilesGiveTheDesignedQos) {
   };
   const std::vector<Expected> table = {
       // Keep-all: nothing dropped, a full history blocks the writer (backpressure).
-      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 64},
+      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 256},
       {kPolicyQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kBetaQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kEpisodesQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 256},
