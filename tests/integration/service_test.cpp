@@ -21,6 +21,13 @@
 #include <thread>
 #include <vector>
 
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/rtps/builtin/data/WriterProxyData.h>
+
+#include <atomic>
+#include <mutex>
+#include <set>
+
 #include "common/dds/endpoint.h"
 #include "common/dds/participant.h"
 #include "common/dds/profiles.h"
@@ -397,6 +404,56 @@ TEST_F(ServiceTest, CycloneReaderCountsStatsAndEpisodes) {
     const auto received = wait_for_log(r.name, R"(received=(\d+))", seconds(1));
     ASSERT_TRUE(received) << r.name;
     EXPECT_GE(number(*received, 1), std::stoull(r.count)) << r.name;
+  }
+}
+
+// Fast DDS's statistics topics (for Fast DDS Monitor) are one environment
+// switch away: FASTDDS_STATISTICS lists the topics every participant then
+// publishes. Off by default: the service's processes publish none.
+class WriterTopics : public eprosima::fastdds::dds::DomainParticipantListener {
+ public:
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant*,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    topics_.insert(info.info.topicName().to_string());
+  }
+  int statistics_topics() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    int n = 0;
+    for (const std::string& t : topics_) n += t.rfind("_fastdds_statistics_", 0) == 0 ? 1 : 0;
+    return n;
+  }
+  bool has(const std::string& topic) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return topics_.count(topic) > 0;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::set<std::string> topics_;
+};
+
+TEST_F(ServiceTest, StatisticsTopicsAreOneSwitchAway) {
+  for (const bool on : {false, true}) {
+    const std::uint32_t domain = on ? 67 : 66;
+    WriterTopics topics;
+    dds::Participant watcher(domain, dds::kParticipantProfile, &topics);
+    ProcessSpec spec;
+    spec.name = on ? "learner_statistics" : "learner_plain";
+    spec.argv = {kBin + "/learner/mact_learner", "-c", kConfig, "--domain", std::to_string(domain), "-o",
+                 dir_.file(spec.name), "-n", "1000000"};
+    if (on) spec.env = {{"FASTDDS_STATISTICS", "HISTORY_LATENCY_TOPIC;PUBLICATION_THROUGHPUT_TOPIC;DATA_COUNT_TOPIC"}};
+    spec.log_path = log_path(spec.name);
+    children_.emplace(spec.name, ChildProcess::start(spec));
+    ASSERT_TRUE(wait_until([&] { return topics.has("mact/policy"); }, seconds(30))) << log(spec.name);
+    if (on) {
+      EXPECT_TRUE(wait_until([&] { return topics.statistics_topics() >= 3; }, seconds(10)))
+          << topics.statistics_topics() << " statistics topics";
+    } else {
+      std::this_thread::sleep_for(seconds(2));
+      EXPECT_EQ(topics.statistics_topics(), 0);
+    }
+    children_.erase(spec.name);  // stops it
   }
 }
 
