@@ -289,6 +289,8 @@ void ActorService::run() {
   // Hand over what is still pending, then let the learner acknowledge it.
   const auto give_up = Clock::now() + std::chrono::seconds(10);
   while (!pending.empty() && Clock::now() < give_up) {
+    // No learner matched (it stopped first, or is gone): nobody to hand them to.
+    if (policy_reader.matched_writers() == 0 || chunk_writer.matched_readers() == 0) break;
     flush();
     if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }

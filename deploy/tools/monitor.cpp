@@ -98,6 +98,8 @@ void MonitorState::write_curve_csv(const std::string& path, std::size_t bucket) 
   std::ofstream out(path);
   if (!out) throw common::ConfigError(path + ": cannot open for writing");
   out << "env_steps,success_rate,mean_return,episodes\n";
+  // Fewer episodes than a bucket: one bucket of all of them.
+  if (episodes_.size() < bucket) bucket = std::max<std::size_t>(1, episodes_.size());
   std::uint64_t total_steps = 0;
   std::map<std::uint32_t, std::uint64_t> last_steps;
   for (std::size_t start = 0; start + bucket <= episodes_.size(); start += bucket) {

@@ -78,7 +78,8 @@ class MonitorState {
   /// The multi-line table: one row per actor, then the learner.
   std::string table(Clock::time_point now) const;
   /// Writes "env_steps,success_rate,mean_return,episodes" rows, one per
-  /// `bucket` training episodes in order of arrival (for the PNG).
+  /// `bucket` training episodes in order of arrival (for the PNG); with fewer
+  /// episodes than `bucket`, one row of all of them.
   void write_curve_csv(const std::string& path, std::size_t bucket = 20) const;
 
   const std::optional<LearnerView>& learner() const { return learner_; }

@@ -56,6 +56,10 @@ int main(int argc, char** argv) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
     monitor.poll();
+    if (!png.empty() && monitor.state().episodes() == 0) {
+      std::cerr << "mact_monitor: no training episode seen on domain " << domain << ": no curve written" << std::endl;
+      return 1;
+    }
     if (!png.empty()) {
       const std::string csv = png + ".csv";
       monitor.state().write_curve_csv(csv);

@@ -58,6 +58,14 @@ TEST(MonitorStateTest, SuccessOfTheLastEpisodesAndTheCurve) {
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0], "20000,0,1,20");
   EXPECT_EQ(rows[4], "100000,1,1,100");
+  MonitorState few;
+  for (int k = 0; k < 5; ++k) few.on_episode(EpisodeView{2, static_cast<std::uint64_t>(100 * (k + 1)), k < 4, 0, 2.0f});
+  few.write_curve_csv(path, 20);  // fewer episodes than a bucket: one row of all
+  std::ifstream in_few(path);
+  std::getline(in_few, header);
+  std::getline(in_few, row);
+  EXPECT_EQ(row, "500,0.8,2,5");
+  EXPECT_FALSE(std::getline(in_few, row));
   std::filesystem::remove(path);
 }
 
