@@ -4,6 +4,21 @@
 
 namespace mact::discriminator {
 
+void read_discriminator_sections(common::FieldReader& root, EnergyModelConfig& energy, BetaSolverConfig& solver) {
+  common::FieldReader e = root.child("energy_model");
+  e.read("hidden_sizes", energy.hidden_sizes);
+  e.read("learning_rate", energy.learning_rate);
+  e.read("batch_size", energy.batch_size);
+  e.read("normalize_targets", energy.normalize_targets);
+  e.finish();
+  common::FieldReader b = root.child("beta_solver");
+  b.read("tolerance", solver.tolerance);
+  b.read("beta_min", solver.beta_min);
+  b.read("learning_rate", solver.learning_rate);
+  b.read("max_log_step", solver.max_log_step);
+  b.finish();
+}
+
 DiscriminatorCore::DiscriminatorCore(const EnergyModelConfig& energy, const BetaSolverConfig& solver,
                                      int obs_dim, int act_dim, int pairs_per_step, common::Rng& init_rng)
     : model_(energy, obs_dim, act_dim, init_rng), solver_(solver), pairs_per_step_(pairs_per_step) {

@@ -11,10 +11,17 @@
 #include "common/replay/continuous_buffer.h"
 #include "common/replay/transition_batch.h"
 #include "common/util/rng.h"
+#include "common/util/yaml_fields.h"
 #include "discriminator/beta_solver.h"
 #include "discriminator/energy_model.h"
 
 namespace mact::discriminator {
+
+/// Reads the `energy_model` and `beta_solver` sections of a training config
+/// (strictly: unknown keys throw ConfigError naming them) into the two defs.
+/// Missing keys keep their values. The one reader of these keys, for the
+/// in-process trainer and the discriminator process.
+void read_discriminator_sections(common::FieldReader& root, EnergyModelConfig& energy, BetaSolverConfig& solver);
 
 class DiscriminatorCore {
  public:

@@ -57,18 +57,7 @@ DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
     mixup.read("adapt_beta", config.adapt_beta);
     mixup.read("enabled", mixup_enabled);
   }
-  common::FieldReader energy = reader.child("energy_model");
-  energy.read("hidden_sizes", config.energy.hidden_sizes);
-  energy.read("learning_rate", config.energy.learning_rate);
-  energy.read("batch_size", config.energy.batch_size);
-  energy.read("normalize_targets", config.energy.normalize_targets);
-  energy.finish();
-  common::FieldReader beta = reader.child("beta_solver");
-  beta.read("tolerance", config.solver.tolerance);
-  beta.read("beta_min", config.solver.beta_min);
-  beta.read("learning_rate", config.solver.learning_rate);
-  beta.read("max_log_step", config.solver.max_log_step);
-  beta.finish();
+  read_discriminator_sections(reader, config.energy, config.solver);
   config.service = common::dds::read_service_config(reader);
   common::dds::mark_trainer_keys(reader);
   reader.finish();

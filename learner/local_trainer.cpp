@@ -91,18 +91,7 @@ TrainerConfig load_trainer_config(const std::string& path) {
   mixup.read("max_slot_jump", config.mixup.max_slot_jump);
   mixup.finish();
 
-  common::FieldReader energy = reader.child("energy_model");
-  energy.read("hidden_sizes", config.energy.hidden_sizes);
-  energy.read("learning_rate", config.energy.learning_rate);
-  energy.read("batch_size", config.energy.batch_size);
-  energy.read("normalize_targets", config.energy.normalize_targets);
-  energy.finish();
-  common::FieldReader beta = reader.child("beta_solver");
-  beta.read("tolerance", config.beta_solver.tolerance);
-  beta.read("beta_min", config.beta_solver.beta_min);
-  beta.read("learning_rate", config.beta_solver.learning_rate);
-  beta.read("max_log_step", config.beta_solver.max_log_step);
-  beta.finish();
+  discriminator::read_discriminator_sections(reader, config.energy, config.beta_solver);
 
   config.service = common::dds::read_service_config(reader);
   reader.finish();
