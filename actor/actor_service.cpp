@@ -191,6 +191,11 @@ void ActorService::run() {
     last_stats_steps = counters_.env_steps;
   };
 
+  auto stats_if_due = [&] {
+    const auto now = Clock::now();
+    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+  };
+
   // Chunks written before the learner's reader is matched would reach no one
   // (volatile durability): wait for its first policy, which it publishes as
   // soon as its transitions reader exists.
@@ -230,8 +235,7 @@ void ActorService::run() {
       const auto t0 = Clock::now();
       if (policy_reader.wait_for_data(std::chrono::milliseconds(1))) take_policy();
       counters_.throttled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
-      const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+      stats_if_due();
       continue;
     }
     if (config_.synthetic) {
@@ -244,8 +248,7 @@ void ActorService::run() {
       ++synthetic_round;
       counters_.env_steps += static_cast<std::int64_t>(rollout.num_arenas()) * rollout_config.chunk_length;
       flush();
-      const auto now = Clock::now();
-      if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+      stats_if_due();
       continue;
     }
     if (counters_.env_steps < config_.warmup_env_steps) {
@@ -282,8 +285,7 @@ void ActorService::run() {
       episode_writer.write(episode_msg);
     }
     rollout.clear_ready();
-    const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+    stats_if_due();
   }
   publish_stats(Clock::now());
   // Hand over what is still pending, then let the learner acknowledge it.

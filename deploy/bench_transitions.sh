@@ -26,18 +26,13 @@ budget=$(( env_per_actor * actors ))
 on_a=(); on_b=(); pids=""
 if [ "$transport" = udp ]; then
   a=mact_bench_$$_a; b=mact_bench_$$_b
-  ip netns add $a; ip netns add $b
-  ip link add veth_a netns $a type veth peer name veth_b netns $b
-  ip -n $a addr add 10.78.0.1/24 dev veth_a; ip -n $b addr add 10.78.0.2/24 dev veth_b
-  for ns in $a $b; do ip -n $ns link set lo up; done
-  ip -n $a link set veth_a up; ip -n $b link set veth_b up
-  sed -e '/<userTransports>/,/<\/userTransports>/{/mact_shm/d}' deploy/profiles/multihost_udp.xml > "$w/udp_only.xml"
-  export MACT_PROFILES="$w/udp_only.xml" ROS_DISCOVERY_SERVER="10.78.0.1:11811"
+  . deploy/two_hosts.sh
+  two_hosts_up $a $b 10.78.0 "$w"
   on_a=(ip netns exec $a); on_b=(ip netns exec $b)
   "${on_a[@]}" fastdds discovery -i 0 -l 10.78.0.1 -p 11811 > "$w/server.log" 2>&1 & pids="$pids $!"
   sleep 1
 fi
-cleanup() { kill -9 $pids 2>/dev/null; [ "$transport" = udp ] && { ip netns del $a; ip netns del $b; } 2>/dev/null; rm -rf "$w"; }
+cleanup() { kill -9 $pids 2>/dev/null; [ "$transport" = udp ] && two_hosts_down $a $b; rm -rf "$w"; }
 trap cleanup EXIT
 "${on_a[@]}" "$B/learner/mact_learner" -c deploy/configs/train_10.yaml --domain 71 -o "$w/out" -n "$budget" \
   --updates-per-env-step 0.0001 --eval-every 1000000000000 > "$w/learner.log" 2>&1 & L=$!

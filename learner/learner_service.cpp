@@ -51,22 +51,6 @@ struct LearnerState {
   std::int64_t checkpoints = 0;
 };
 
-LearnerCoreConfig core_config(const TrainerConfig& c) {
-  LearnerCoreConfig l;
-  l.algorithm = c.algorithm;
-  l.buffer.capacity = c.buffer_capacity;
-  l.sac = c.sac;
-  l.mixup = c.mixup;
-  l.max_policy_lag = c.service.max_policy_lag;
-  return l;
-}
-
-common::ScenarioConfig training_scenario(const TrainerConfig& c) {
-  common::ScenarioConfig scenario = c.scenario;
-  scenario.episode.arrival_mode = c.train_arrival_mode;
-  return scenario;
-}
-
 void save_service_checkpoint(const std::string& path, const LearnerState& state, const LearnerCore& core,
                              bool with_buffer) {
   common::write_file_atomically(path, [&](common::BinaryWriter& w) {
@@ -130,13 +114,13 @@ void LearnerService::run() {
   namespace dds = common::dds;
   using Clock = std::chrono::steady_clock;
   const dds::ServiceConfig& sc = config_.service;
-  const common::ScenarioConfig scenario = training_scenario(config_);
+  const common::ScenarioConfig scenario = config_.training_scenario();
   const common::Arena probe(scenario);
   const int obs_dim = probe.obs_dim();
   const int agents = probe.num_agents();
   constexpr int kAct = common::Arena::kActionDim;
 
-  LearnerCore core(core_config(config_), probe.obs_spec(), obs_dim, kAct, common::derive_seed(config_.seed, 2));
+  LearnerCore core(config_.learner_core_config(), probe.obs_spec(), obs_dim, kAct, common::derive_seed(config_.seed, 2));
   common::Rng rng(common::derive_seed(config_.seed, 4));
   RateLimiterConfig limiter_config;
   limiter_config.samples_per_insert = config_.updates_per_env_step / agents;

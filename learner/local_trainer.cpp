@@ -46,6 +46,23 @@ void TrainerConfig::validate() const {
   service.validate();
 }
 
+common::ScenarioConfig TrainerConfig::training_scenario() const {
+  common::ScenarioConfig training = scenario;
+  training.episode.arrival_mode = train_arrival_mode;
+  return training;
+}
+
+LearnerCoreConfig TrainerConfig::learner_core_config() const {
+  LearnerCoreConfig l;
+  l.algorithm = algorithm;
+  l.buffer.capacity = buffer_capacity;
+  l.sac = sac;
+  l.mixup = mixup;
+  // The in-process trainer's chunks all carry version 0: no lag.
+  l.max_policy_lag = service.max_policy_lag;
+  return l;
+}
+
 TrainerConfig load_trainer_config(const std::string& path) {
   TrainerConfig config;
   const YAML::Node root = common::load_yaml_file(path);
@@ -103,9 +120,9 @@ TrainerConfig load_trainer_config(const std::string& path) {
 struct LocalTrainer::Impl {
   explicit Impl(const TrainerConfig& c)
       : config(c),
-        rollout(training_scenario(c), rollout_config(c)),
+        rollout(c.training_scenario(), rollout_config(c)),
         obs_dim(rollout.obs_dim()),
-        learner(learner_config(c), rollout.obs_spec(), obs_dim, common::Arena::kActionDim,
+        learner(c.learner_core_config(), rollout.obs_spec(), obs_dim, common::Arena::kActionDim,
                 common::derive_seed(c.seed, 2)),
         energy_rng(common::derive_seed(c.seed, 3)),
         discriminator(c.energy, solver_config(c), obs_dim, common::Arena::kActionDim, c.sac.batch_size,
@@ -124,11 +141,6 @@ struct LocalTrainer::Impl {
     solver.initial_beta = std::max(c.mixup.initial_beta, solver.beta_min);
     return solver;
   }
-  static common::ScenarioConfig training_scenario(const TrainerConfig& c) {
-    common::ScenarioConfig scenario = c.scenario;
-    scenario.episode.arrival_mode = c.train_arrival_mode;
-    return scenario;
-  }
   // One-step chunks: every step reaches the buffer before the next update, as
   // in a single loop.
   static actor::RolloutConfig rollout_config(const TrainerConfig& c) {
@@ -137,14 +149,6 @@ struct LocalTrainer::Impl {
     r.chunk_length = 1;
     r.seed = c.seed;
     return r;
-  }
-  static LearnerCoreConfig learner_config(const TrainerConfig& c) {
-    LearnerCoreConfig l;
-    l.algorithm = c.algorithm;
-    l.buffer.capacity = c.buffer_capacity;
-    l.sac = c.sac;
-    l.mixup = c.mixup;
-    return l;
   }
 
   void train_step() {

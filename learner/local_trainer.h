@@ -80,6 +80,11 @@ struct TrainerConfig {
 
   /// Throws ConfigError naming the first bad field.
   void validate() const;
+  /// The scenario of the TRAINING arenas: `scenario` in train_arrival_mode.
+  common::ScenarioConfig training_scenario() const;
+  /// The learner step's definition (algorithm, buffer, SAC, mixup, the
+  /// service's max_policy_lag), for the in-process trainer and mact_learner.
+  LearnerCoreConfig learner_core_config() const;
 };
 
 /// Reads a trainer YAML strictly (unknown keys throw ConfigError naming them),

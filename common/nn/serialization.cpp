@@ -129,8 +129,7 @@ void BinaryReader::expect_end() {
 
 void write_mlp(BinaryWriter& writer, const Mlp& mlp, std::uint64_t obs_spec_hash,
                NetworkRole role) {
-  writer.bytes(kMlpMagic, sizeof kMlpMagic);
-  writer.u32(kMlpFormatVersion);
+  write_magic_and_version(writer, kMlpMagic, kMlpFormatVersion);
   writer.u32(static_cast<std::uint32_t>(role));
   writer.u64(obs_spec_hash);
   writer.u32(static_cast<std::uint32_t>(mlp.layer_sizes().size()));
@@ -141,16 +140,7 @@ void write_mlp(BinaryWriter& writer, const Mlp& mlp, std::uint64_t obs_spec_hash
 
 Mlp read_mlp(BinaryReader& reader, std::uint64_t expected_obs_spec_hash, NetworkRole expected_role,
              std::span<const int> expected_layer_sizes) {
-  char magic[sizeof kMlpMagic];
-  reader.bytes(magic, sizeof magic, "magic");
-  if (std::memcmp(magic, kMlpMagic, sizeof magic) != 0) {
-    reader.fail("magic", "not an MACT network file");
-  }
-  const std::uint32_t version = reader.u32("format_version");
-  if (version != kMlpFormatVersion) {
-    reader.fail("format_version", std::to_string(version) + ", this build reads " +
-                                      std::to_string(kMlpFormatVersion));
-  }
+  read_magic_and_version(reader, kMlpMagic, kMlpFormatVersion, "not an MACT network file");
   const std::uint32_t role = reader.u32("role");
   if (role != static_cast<std::uint32_t>(expected_role)) {
     reader.fail("role", std::to_string(role) + ", expected " +
@@ -227,26 +217,33 @@ AdamState read_adam_state(BinaryReader& reader, Eigen::Index size, const char* f
   return state;
 }
 
-void write_checkpoint_header(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version,
-                             int obs_dim, int act_dim) {
+void write_magic_and_version(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version) {
   writer.bytes(magic, sizeof magic);
   writer.u32(version);
+}
+
+void read_magic_and_version(BinaryReader& reader, const char (&magic)[8], std::uint32_t version,
+                            const std::string& not_this) {
+  char found[sizeof magic];
+  reader.bytes(found, sizeof found, "magic");
+  if (std::memcmp(found, magic, sizeof found) != 0) reader.fail("magic", not_this);
+  const std::uint32_t found_version = reader.u32("format_version");
+  if (found_version != version) {
+    reader.fail("format_version", std::to_string(found_version) + ", this build reads " +
+                                      std::to_string(version));
+  }
+}
+
+void write_checkpoint_header(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version,
+                             int obs_dim, int act_dim) {
+  write_magic_and_version(writer, magic, version);
   writer.i32(obs_dim);
   writer.i32(act_dim);
 }
 
 void read_checkpoint_header(BinaryReader& reader, const char (&magic)[8], std::uint32_t version,
                             int obs_dim, int act_dim, const char* kind) {
-  char found[sizeof magic];
-  reader.bytes(found, sizeof found, "magic");
-  if (std::memcmp(found, magic, sizeof found) != 0) {
-    reader.fail("magic", std::string("not a ") + kind + " checkpoint");
-  }
-  const std::uint32_t found_version = reader.u32("format_version");
-  if (found_version != version) {
-    reader.fail("format_version", std::to_string(found_version) + ", this build reads " +
-                                      std::to_string(version));
-  }
+  read_magic_and_version(reader, magic, version, std::string("not a ") + kind + " checkpoint");
   const std::int32_t found_obs = reader.i32("obs_dim");
   const std::int32_t found_act = reader.i32("act_dim");
   if (found_obs != obs_dim || found_act != act_dim) {

@@ -96,6 +96,13 @@ void write_adam_state(BinaryWriter& writer, const AdamState& state);
 /// moment fails naming `field`.
 AdamState read_adam_state(BinaryReader& reader, Eigen::Index size, const char* field);
 
+/// Every record starts with an 8-byte magic and a format version.
+void write_magic_and_version(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version);
+/// Reads them and fails on field "magic" with `not_this` (e.g. "not an MACT
+/// network file") or on "format_version" unless they are `magic` / `version`.
+void read_magic_and_version(BinaryReader& reader, const char (&magic)[8], std::uint32_t version,
+                            const std::string& not_this);
+
 /// Learner checkpoints start with an 8-byte magic, a format version and the
 /// observation and action sizes.
 void write_checkpoint_header(BinaryWriter& writer, const char (&magic)[8], std::uint32_t version,

@@ -374,8 +374,7 @@ void ContinuousTransitionBuffer::sample_with_successor(int n, common::Rng& rng, 
 }
 
 void ContinuousTransitionBuffer::write(BinaryWriter& writer) const {
-  writer.bytes(kCheckpointMagic, sizeof kCheckpointMagic);
-  writer.u32(kCheckpointVersion);
+  write_magic_and_version(writer, kCheckpointMagic, kCheckpointVersion);
   writer.i64(capacity_);
   writer.i32(config_.obs_dim);
   writer.i32(config_.act_dim);
@@ -420,16 +419,8 @@ void ContinuousTransitionBuffer::write(BinaryWriter& writer) const {
 }
 
 void ContinuousTransitionBuffer::read(BinaryReader& reader) {
-  char magic[sizeof kCheckpointMagic];
-  reader.bytes(magic, sizeof magic, "magic");
-  if (std::memcmp(magic, kCheckpointMagic, sizeof magic) != 0) {
-    reader.fail("magic", "not a continuous replay buffer checkpoint");
-  }
-  const std::uint32_t version = reader.u32("format_version");
-  if (version != kCheckpointVersion) {
-    reader.fail("format_version", std::to_string(version) + ", this build reads " +
-                                      std::to_string(kCheckpointVersion));
-  }
+  read_magic_and_version(reader, kCheckpointMagic, kCheckpointVersion,
+                         "not a continuous replay buffer checkpoint");
   const std::int64_t capacity = reader.i64("capacity");
   const std::int32_t obs_dim = reader.i32("obs_dim");
   const std::int32_t act_dim = reader.i32("act_dim");

@@ -15,21 +15,16 @@ n=$(( $$ % 200 + 20 ))
 a=mact_test_${$}_a; b=mact_test_${$}_b
 work=$(mktemp -d /tmp/mact_multihost_XXXXXX)
 pids=""
+. deploy/two_hosts.sh
 cleanup() {
   for p in $pids; do kill -9 "$p" 2>/dev/null; done
-  ip netns del "$a" 2>/dev/null; ip netns del "$b" 2>/dev/null
+  two_hosts_down "$a" "$b"
   [ "${keep:-0}" = 1 ] || rm -rf "$work"
 }
 trap cleanup EXIT INT TERM
-if ! ip netns add "$a" 2>/dev/null; then echo "multihost_test: SKIPPED: cannot create network namespaces here"; exit 77; fi
-ip netns add "$b" || exit 1
-ip link add veth_a netns "$a" type veth peer name veth_b netns "$b" || exit 1
-ip -n "$a" addr add 10.77.$n.1/24 dev veth_a; ip -n "$b" addr add 10.77.$n.2/24 dev veth_b
-for ns in "$a" "$b"; do ip -n "$ns" link set lo up; done
-ip -n "$a" link set veth_a up; ip -n "$b" link set veth_b up
-# UDP only: the multi-host profile without its shared-memory transport.
-sed -e '/<userTransports>/,/<\/userTransports>/{/mact_shm/d}' deploy/profiles/multihost_udp.xml > "$work/udp_only.xml"
-export MACT_PROFILES="$work/udp_only.xml" ROS_DISCOVERY_SERVER="10.77.$n.1:11811"
+two_hosts_up "$a" "$b" 10.77.$n "$work"; rc=$?
+[ $rc -eq 1 ] && { echo "multihost_test: SKIPPED: cannot create network namespaces here"; exit 77; }
+[ $rc -eq 0 ] || { echo "multihost_test: FAILED: setting up the two namespaces"; exit 1; }
 domain=64
 cfg=deploy/configs/train_10.yaml
 ip netns exec "$a" fastdds discovery -i 0 -l 10.77.$n.1 -p 11811 > "$work/server.log" 2>&1 & pids="$pids $!"
