@@ -288,9 +288,14 @@ void ActorService::run() {
     stats_if_due();
   }
   publish_stats(Clock::now());
-  // Hand over what is still pending, then let the learner acknowledge it.
+  // Hand over what is still pending, then let the learner acknowledge it. At
+  // the end of its budget (max_env_steps) the actor waits as long as a
+  // learner is there to take them (it may be pausing the actors for a while);
+  // when stopped by a signal, at most 10 s.
+  const bool stopped = stop_.load();
   const auto give_up = Clock::now() + std::chrono::seconds(10);
-  while (!pending.empty() && Clock::now() < give_up) {
+  while (!pending.empty() && (!stopped || Clock::now() < give_up)) {
+    if (!stopped && stop_.load()) break;  // a signal during the hand-over
     // No learner matched (it stopped first, or is gone): nobody to hand them to.
     if (policy_reader.matched_writers() == 0 || chunk_writer.matched_readers() == 0) break;
     flush();
