@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "actor/evaluation.h"
@@ -164,6 +165,7 @@ void LearnerService::run() {
 
   mact::msg::TransitionChunk chunk_msg;
   std::deque<common::TransitionChunk> staging;
+  std::map<std::uint32_t, std::uint32_t> restarted_actors;  // actor id -> newest incarnation logged
   mact::msg::Policy policy_msg;
   mact::msg::Beta beta_msg;
   mact::msg::LearnerStats stats_msg;
@@ -289,7 +291,14 @@ void LearnerService::run() {
     while (!staging.empty() && limiter.can_insert()) {
       const common::TransitionChunk& chunk = staging.front();
       ++counters_.chunks_received;
+      const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
       if (core.ingest(chunk) == IngestStatus::kAccepted) {
+        if (core.buffer().counters().new_incarnations > incarnations_before &&
+            restarted_actors[chunk.actor_id] != chunk.incarnation) {
+          restarted_actors[chunk.actor_id] = chunk.incarnation;
+          spdlog::info("learner: actor {} restarted (incarnation {}): its agents start new sequences",
+                       chunk.actor_id, chunk.incarnation);
+        }
         if (counters_.chunks_accepted == 0) first_accept = Clock::now();
         last_accept = Clock::now();
         ++counters_.chunks_accepted;

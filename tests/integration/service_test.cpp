@@ -339,8 +339,14 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   actor(kDomain, 2, {}, "actor_2_again");
   ASSERT_TRUE(wait_for_log("actor_2_again", R"(first policy, version (\d+))", seconds(30)));
 
-  // (2) kill -9 the learner, leave a half-written checkpoint as a kill during the write does.
-  ASSERT_TRUE(observer.poll_until([&] { return observer.learner()->checkpoints_written() >= 2; }, seconds(60)));
+  // (2) kill -9 the learner, leave a half-written checkpoint as a kill during the write does;
+  // first let a checkpoint be written after the learner took the new
+  // incarnation in (behind a backlog on a loaded machine), so the one it
+  // resumes from knows both incarnations.
+  ASSERT_TRUE(wait_for_log("learner", R"(actor 2 restarted \(incarnation (\d+)\))", seconds(90)));
+  const auto restart_seen = std::filesystem::file_time_type::clock::now();
+  ASSERT_TRUE(observer.poll_until([&] { return std::filesystem::last_write_time(checkpoint) > restart_seen; },
+                                  seconds(60)));
   ASSERT_TRUE(child("learner").signal(SIGKILL));
   ASSERT_TRUE(child("learner").wait_for_exit(seconds(5)));
   observer.poll();
@@ -367,7 +373,8 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   // The restarted actor's agents start new sequences (how many of the 40 were
   // first seen by the learner before its kill depends on its checkpoints);
   // none of its chunks is refused as out of order (drop counters above).
-  EXPECT_GE(number(*done, 12), 1u) << "the restarted actor's agents start new sequences";
+  EXPECT_GE(number(*done, 12), 1u) << "the restarted actor's agents start new sequences; learner log:\n"
+                                   << log("learner");
 }
 
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)
