@@ -8,6 +8,7 @@
 
 #include "common/check.h"
 #include "common/sim/reward.h"
+#include "common/sim/wheels.h"
 #include "common/util/rng.h"
 
 namespace mact::common {
@@ -180,10 +181,9 @@ struct Arena::Impl {
       const float right_raw = actions[2 * i + 1];
       MACT_CHECK(std::isfinite(left_raw) && std::isfinite(right_raw))
           << "agent " << i << " action (" << left_raw << ", " << right_raw << ") is not finite";
-      const double left = std::clamp(static_cast<double>(left_raw), -1.0, 1.0) * v_max;
-      const double right = std::clamp(static_cast<double>(right_raw), -1.0, 1.0) * v_max;
-      const double v = 0.5 * (left + right);
-      const double omega = (right - left) / axle;
+      const BodyTwist twist = wheels_to_twist(action_to_wheel_speeds(actions + 2 * i, v_max), axle);
+      const double v = twist.v;
+      const double omega = twist.omega;
       const double angle = body->GetAngle();
       body->SetLinearVelocity(b2Vec2(static_cast<float>(v * std::cos(angle) * kWorldScale),
                                      static_cast<float>(v * std::sin(angle) * kWorldScale)));

@@ -1,0 +1,4 @@
+# tests for gateway/
+mact_add_test(NAME epuck_protocol_test SOURCES epuck_protocol_test.cpp
+  LIBS mact::gateway LABEL unit TIMEOUT 60)
+add_subdirectory(emulator)

@@ -1,0 +1,1 @@
+# tests for gateway/emulator (filled in next)
