@@ -16,7 +16,8 @@ target_link_libraries(mact_actor PUBLIC mact::sim mact::nn mact::replay PRIVATE 
 # mact_evaluate: APF / ORCA / go-to-goal / learned policies through the
 # evaluation protocol; comparison tables and trajectory plots.
 add_executable(mact_evaluate evaluate_main.cpp)
-target_link_libraries(mact_evaluate PRIVATE mact::actor mact::baselines CLI11::CLI11 mact_warnings)
+target_link_libraries(mact_evaluate PRIVATE mact::actor mact::policy_factory CLI11::CLI11
+  mact_warnings)
 
 # The actor process: Rollout + DDS (actor_service.cpp is its adapter).
 add_library(mact_actor_service actor_service.cpp)

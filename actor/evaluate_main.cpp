@@ -17,12 +17,8 @@
 
 #include "actor/evaluation.h"
 #include "actor/evaluation_report.h"
-#include "common/baselines/apf.h"
 #include "common/baselines/baselines_config.h"
-#include "common/baselines/observation_policy.h"
-#include "common/baselines/orca.h"
-#include "common/nn/gaussian_policy.h"
-#include "common/policy/learned_policy.h"
+#include "common/policy/policy_factory.h"
 #include "common/sim/arena.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/config_error.h"
@@ -30,51 +26,7 @@
 namespace {
 
 using mact::common::ConfigError;
-
-struct PolicySpec {
-  std::string name;
-  std::string file;  // empty for the classical controllers
-};
-
-PolicySpec parse_policy(const std::string& text) {
-  const std::size_t eq = text.find('=');
-  PolicySpec spec{text.substr(0, eq), eq == std::string::npos ? "" : text.substr(eq + 1)};
-  if (spec.name.empty()) throw ConfigError("--policy '" + text + "': empty name");
-  const bool classical = spec.name == "apf" || spec.name == "orca" || spec.name == "go_to_goal";
-  if (classical && !spec.file.empty()) {
-    throw ConfigError("--policy '" + text + "': " + spec.name + " takes no file");
-  }
-  if (!classical && spec.file.empty()) {
-    throw ConfigError("--policy '" + text +
-                      "': unknown controller; use apf, orca, go_to_goal or NAME=FILE for a policy "
-                      "file saved by mact_train (policy.bin)");
-  }
-  return spec;
-}
-
-// A built policy; learned ones own their network (the adapter references it).
-struct BuiltPolicy {
-  std::unique_ptr<mact::common::GaussianPolicy> network;
-  std::unique_ptr<mact::common::Policy> policy;
-};
-
-BuiltPolicy build_policy(const PolicySpec& spec, const mact::common::ScenarioConfig& scenario,
-                         const mact::common::BaselinesConfig& baselines) {
-  BuiltPolicy built;
-  if (spec.name == "apf") {
-    built.policy = std::make_unique<mact::common::ApfPolicy>(scenario, baselines.apf);
-  } else if (spec.name == "orca") {
-    built.policy = std::make_unique<mact::common::OrcaPolicy>(scenario, baselines.orca);
-  } else if (spec.name == "go_to_goal") {
-    built.policy = std::make_unique<mact::common::GoToGoalPolicy>(scenario);
-  } else {
-    const std::uint64_t hash = mact::common::make_observation_spec(scenario).hash();
-    built.network = std::make_unique<mact::common::GaussianPolicy>(
-        mact::common::GaussianPolicy::load(spec.file, hash));
-    built.policy = std::make_unique<mact::common::GaussianMeanPolicy>(*built.network, spec.name);
-  }
-  return built;
-}
+using mact::common::PolicySpec;
 
 // Made only once there is something to write, so a bad --policy leaves no folder.
 void make_output_dir(const std::string& out_dir) {
@@ -108,10 +60,11 @@ void write_trajectories(const std::string& out_dir, const std::string& name,
     plot.half_size = arena.arena_half_size();
   }
   for (const PolicySpec& spec : specs) {
-    BuiltPolicy built = build_policy(spec, scenario, baselines);
+    const std::unique_ptr<mact::common::Policy> policy =
+        mact::common::make_policy(spec, scenario, baselines);
     mact::common::EpisodeMetrics metrics;
     const mact::actor::Trajectory trajectory =
-        mact::actor::record_trajectory(scenario, *built.policy, seed, &metrics);
+        mact::actor::record_trajectory(scenario, *policy, seed, &metrics);
     const std::string csv = out_dir + "/trajectory_" + name + "_" + spec.name + ".csv";
     mact::actor::write_text_file(csv, mact::actor::format_trajectory_csv(trajectory));
     plot.policy_names.push_back(spec.name + (metrics.success ? " (success, " : " (failed, ") +
@@ -137,7 +90,7 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
         int episodes, const std::string& out_dir, const std::string& baselines_path,
         std::optional<int> trajectory_index, int parallel) {
   std::vector<PolicySpec> specs;
-  for (const std::string& text : policy_texts) specs.push_back(parse_policy(text));
+  for (const std::string& text : policy_texts) specs.push_back(mact::common::parse_policy_spec(text));
   for (std::size_t i = 0; i < specs.size(); ++i) {
     for (std::size_t j = 0; j < i; ++j) {
       if (specs[i].name == specs[j].name) throw ConfigError("--policy " + specs[i].name + " given twice");
@@ -156,11 +109,12 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
     evaluation.scenario = scenario_name(path);
     evaluation.num_agents = scenario.agents.num_agents;
     for (const PolicySpec& spec : specs) {
-      BuiltPolicy built = build_policy(spec, scenario, baselines);
+      const std::unique_ptr<mact::common::Policy> policy =
+          mact::common::make_policy(spec, scenario, baselines);
       const auto t0 = std::chrono::steady_clock::now();
       mact::actor::PolicyEvaluation result;
       result.policy = spec.name;
-      result.result = mact::actor::evaluate(scenario, *built.policy, seeds, parallel);
+      result.result = mact::actor::evaluate(scenario, *policy, seeds, parallel);
       result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%s / %s: %d episodes, success %.3f, %.1f s\n", evaluation.scenario.c_str(),
                   spec.name.c_str(), episodes, result.result.summary.success_rate, result.wall_seconds);

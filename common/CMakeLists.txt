@@ -12,9 +12,11 @@ add_subdirectory(sim)
 add_subdirectory(nn)
 add_subdirectory(dds)
 add_subdirectory(baselines)
+add_subdirectory(policy)
 add_subdirectory(process)
 add_subdirectory(replay)
 
 add_library(mact_common INTERFACE)
 add_library(mact::common ALIAS mact_common)
-target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds mact::baselines mact::process mact::replay)
+target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds mact::baselines
+  mact::policy_factory mact::process mact::replay)
