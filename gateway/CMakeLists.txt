@@ -2,6 +2,7 @@
 # E-puck2 robots, with the safety layer (all logic, testable without DDS).
 add_library(mact_gateway
   epuck_protocol.cpp
+  velocity_estimator.cpp
 )
 add_library(mact::gateway ALIAS mact_gateway)
 target_include_directories(mact_gateway PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,6 @@
 # tests for gateway/
 mact_add_test(NAME epuck_protocol_test SOURCES epuck_protocol_test.cpp
   LIBS mact::gateway LABEL unit TIMEOUT 60)
+mact_add_test(NAME velocity_estimator_test SOURCES velocity_estimator_test.cpp
+  LIBS mact::gateway LABEL unit TIMEOUT 60)
 add_subdirectory(emulator)
