@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "common/baselines/drive.h"
@@ -110,20 +110,24 @@ TEST(ApfTest, SingleAgentReachesItsGoal) {
   }
 }
 
+// The default 5-agent scenario on the fixed seeds derive_seed(7, 0..4), as
+// measured at commit 0b000e4: every episode solved in 489-562 steps,
+// danger-state rate 0 and no collision; closest approaches 0.131 m between
+// agents (danger below 0.08 m) and 0.179 m to a cylinder centre (below 0.15 m).
 TEST(ApfTest, DefaultFiveAgentScenarioReport) {
   ScenarioConfig config;
   config.agents.num_agents = 5;
   ApfPolicy policy(config);
-  int successes = 0;
-  const int episodes = 5;
-  for (int e = 0; e < episodes; ++e) {
-    const auto outcome = testing::run_episode(config, policy, derive_seed(7, static_cast<std::uint64_t>(e)));
-    successes += outcome.metrics.success ? 1 : 0;
-    std::printf("apf 5 agents seed %d: success %d steps %d danger %.4f collisions %d min agent %.3f min obstacle %.3f\n",
-                e, outcome.metrics.success ? 1 : 0, outcome.metrics.steps, outcome.metrics.danger_rate,
-                outcome.metrics.collisions, outcome.min_agent_distance, outcome.min_obstacle_distance);
+  for (std::uint64_t e = 0; e < 5; ++e) {
+    SCOPED_TRACE("seed derive_seed(7, " + std::to_string(e) + ")");
+    const auto outcome = testing::run_episode(config, policy, derive_seed(7, e));
+    EXPECT_TRUE(outcome.metrics.success);
+    EXPECT_LT(outcome.metrics.steps, 650);
+    EXPECT_EQ(outcome.metrics.danger_rate, 0.0);
+    EXPECT_EQ(outcome.metrics.collisions, 0);
+    EXPECT_GT(outcome.min_agent_distance, config.danger.agent_distance + 0.04);
+    EXPECT_GT(outcome.min_obstacle_distance, config.danger.obstacle_distance + 0.02);
   }
-  std::printf("apf 5 agents: %d/%d successes\n", successes, episodes);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "common/baselines/vec2_ops.h"
@@ -239,28 +240,24 @@ TEST(OrcaTest, SingleAgentReachesItsGoal) {
   }
 }
 
+// The default 5-agent scenario on the fixed seeds derive_seed(7, 0..4), as
+// measured at commit 0b000e4: every episode solved in 429-455 steps,
+// danger-state rate 0 and no collision; closest approaches 0.136 m between
+// agents (danger below 0.08 m) and 0.171 m to a cylinder centre (below 0.15 m).
 TEST(OrcaTest, DefaultFiveAgentScenarioReport) {
   ScenarioConfig config;
   config.agents.num_agents = 5;
   OrcaPolicy policy(config);
-  int successes = 0;
-  int collisions = 0;
-  const int episodes = 5;
-  for (int e = 0; e < episodes; ++e) {
-    const auto outcome = testing::run_episode(config, policy, derive_seed(7, static_cast<std::uint64_t>(e)));
-    successes += outcome.metrics.success ? 1 : 0;
-    collisions += outcome.metrics.collisions;
-    for (std::size_t i = 0; i < outcome.metrics.agents.size(); ++i) {
-      if (outcome.metrics.agents[i].arrived) continue;
-      const AgentKinematics& k = outcome.final_states[i];
-      std::printf("  agent %zu did not arrive: at (%.3f, %.3f), goal (%.3f, %.3f)\n", i, k.x, k.y,
-                  outcome.goals[i].x, outcome.goals[i].y);
-    }
-    std::printf("orca 5 agents seed %d: success %d steps %d danger %.4f collisions %d min agent %.3f min obstacle %.3f\n",
-                e, outcome.metrics.success ? 1 : 0, outcome.metrics.steps, outcome.metrics.danger_rate,
-                outcome.metrics.collisions, outcome.min_agent_distance, outcome.min_obstacle_distance);
+  for (std::uint64_t e = 0; e < 5; ++e) {
+    SCOPED_TRACE("seed derive_seed(7, " + std::to_string(e) + ")");
+    const auto outcome = testing::run_episode(config, policy, derive_seed(7, e));
+    EXPECT_TRUE(outcome.metrics.success);
+    EXPECT_LT(outcome.metrics.steps, 550);
+    EXPECT_EQ(outcome.metrics.danger_rate, 0.0);
+    EXPECT_EQ(outcome.metrics.collisions, 0);
+    EXPECT_GT(outcome.min_agent_distance, config.danger.agent_distance + 0.04);
+    EXPECT_GT(outcome.min_obstacle_distance, config.danger.obstacle_distance + 0.015);
   }
-  std::printf("orca 5 agents: %d/%d successes, %d collisions\n", successes, episodes, collisions);
 }
 
 }  // namespace
