@@ -2,6 +2,7 @@
 # E-puck2 robots, with the safety layer (all logic, testable without DDS).
 add_library(mact_gateway
   epuck_protocol.cpp
+  mocap_frame.cpp
   velocity_estimator.cpp
 )
 add_library(mact::gateway ALIAS mact_gateway)
