@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <vector>
 
 #include "tests/common/nn/malloc_counter.h"
 
@@ -152,6 +154,23 @@ TEST(MlpTest, BatchOneEqualsRowsOfBatchN) {
     net.forward(x.row(i), ws_one);
     EXPECT_TRUE(ws_one.output().isApprox(ws_batch.output().row(i), 1e-5f)) << "row " << i;
   }
+}
+
+// The counter the allocation-free tests trust: it sees what it must see.
+TEST(AllocationCounterTest, CountsDeliberateAllocationsAndNothingElse) {
+  long idle = -1;
+  long counted = -1;
+  {
+    testing::AllocationCounter counter;  // throws if its own probe goes uncounted
+    idle = counter.count();
+    std::vector<float>* volatile vector = new std::vector<float>(1000);  // two allocations
+    delete vector;
+    void* (*volatile allocate)(std::size_t) = &std::malloc;
+    std::free(allocate(16));
+    counted = counter.count();
+  }
+  EXPECT_EQ(idle, 0);
+  EXPECT_EQ(counted, 3);
 }
 
 TEST(MlpTest, ForwardAndBackwardAllocateNothingAfterWarmUp) {
