@@ -14,6 +14,8 @@ inline constexpr std::string_view kDefaultTopicPrefix = "mact/";
 /// Topic base names (without prefix).
 inline constexpr std::string_view kTransitionsTopic = "transitions";
 inline constexpr std::string_view kPolicyTopic = "policy";
+/// A policy promoted on purpose for the robots (mact_promote): same type and QoS as kPolicyTopic.
+inline constexpr std::string_view kPromotedPolicyTopic = "promoted_policy";
 inline constexpr std::string_view kBetaTopic = "beta";
 inline constexpr std::string_view kEpisodesTopic = "episodes";
 inline constexpr std::string_view kLearnerStatsTopic = "learner_stats";

@@ -231,12 +231,12 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
-    <!-- mact/estop: reliable, transient-local (keep-last 1: the newest state wins), so a gateway
-         that starts late still sees an active stop. -->
+    <!-- mact/estop: reliable, transient-local, keep-last 1 per source (EStop.source is the key:
+         each source's newest state wins), so a gateway that starts late still sees an active stop. -->
     <data_writer profile_name="mact_estop_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>1</max_samples><max_instances>1</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>64</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>4</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
@@ -248,7 +248,7 @@
     <data_reader profile_name="mact_estop_reader">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
-        <resourceLimitsQos><max_samples>1</max_samples><max_instances>1</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>1</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>64</max_instances><max_samples_per_instance>1</max_samples_per_instance><allocated_samples>4</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
