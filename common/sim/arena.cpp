@@ -260,7 +260,7 @@ struct Arena::Impl {
       result.arrived[i] = arrived[i];
     }
     for (std::size_t i = 0; i < n; ++i) all_arrived = all_arrived && arrived[i];
-    done = all_arrived || step_count >= config.episode.max_steps;
+    done = !config.episode.free_running && (all_arrived || step_count >= config.episode.max_steps);
     if (done) {
       for (std::size_t i = 0; i < n; ++i) {
         if (result.active_before[i] && !result.terminal[i]) result.truncated[i] = 1;

@@ -11,6 +11,9 @@
 ///   }
 ///   EpisodeMetrics m = arena.metrics();
 ///
+/// Free running (EpisodeConfig::free_running, for simulated real robots):
+/// step() forever at the robots' actions; done() stays false.
+///
 /// Deterministic: the same config and seed give bitwise identical trajectories.
 /// No globals; an Arena is cheap to hold many of (one Box2D world each).
 
@@ -85,7 +88,8 @@ class Arena {
   /// Results of the last step.
   const StepResult& last_step() const;
 
-  /// Every agent arrived (at least once, in continue mode), or the step limit was reached.
+  /// Every agent arrived (at least once, in continue mode), or the step limit
+  /// was reached; never in free-running mode (EpisodeConfig::free_running).
   bool done() const;
   /// The episode ended and some agent's last transition was not terminal (in
   /// stop mode with arrival_terminal: the step limit was reached before all arrived).

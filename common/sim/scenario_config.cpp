@@ -66,6 +66,10 @@ void ScenarioConfig::validate() const {
   require(episode.dt <= 1.0, "episode", "dt", episode.dt, "at most 1 s");
   require_int_in_range("episode", "max_steps", episode.max_steps, 1, 10000000);
   require_positive("episode", "arrival_radius", episode.arrival_radius);
+  if (episode.free_running && episode.arrival_mode != ArrivalMode::kContinue) {
+    throw ConfigError("episode.free_running = true: needs episode.arrival_mode = 'continue', not '" +
+                      std::string(to_string(episode.arrival_mode)) + "'");
+  }
   // Danger.
   require_positive("danger", "agent_distance", danger.agent_distance);
   require_positive("danger", "obstacle_distance", danger.obstacle_distance);

@@ -77,6 +77,13 @@ struct EpisodeConfig {
   /// Stop mode only: the arrival step's transition is terminal (else it is the
   /// agent's last transition, not terminal, i.e. a truncation).
   bool arrival_terminal = true;
+  /// Free running: the episode never ends (done() stays false, max_steps is
+  /// not a limit, no transition is terminal or truncated); requires
+  /// arrival_mode continue, so every robot keeps driving at its action
+  /// whether or not it has arrived, as real robots do. For programs that
+  /// simulate real robots (the lab emulator); not read from scenario files,
+  /// off for training and evaluation.
+  bool free_running = false;
 };
 
 struct DangerConfig {

@@ -12,6 +12,7 @@
 #include "common/sim/arena_batch.h"
 #include "common/sim/go_to_goal.h"
 #include "common/sim/reward.h"
+#include "common/util/config_error.h"
 #include "common/util/rng.h"
 
 namespace mact::common {
@@ -242,14 +243,27 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
   Arena arena(config);
   arena.reset(1);
   // Agent 0 drives to its goal, agent 1 stays put.
+  const Vec2 g = arena.goal(0);
+  const auto goal_distance = [&] {
+    const AgentKinematics& k = arena.agent_kinematics(0);
+    return std::hypot(k.x - g.x, k.y - g.y);
+  };
   int arrival_step = -1;
+  double arrival_bonus = 0.0;  // reward - w_goal * progress of the arrival step
   while (!arena.done() && arrival_step < 0) {
     std::vector<float> a = go_to_goal_actions(arena);
     a[2] = a[3] = 0.0F;
+    const double before = goal_distance();
     arena.step(a.data());
-    if (arena.last_step().arrived[0]) arrival_step = arena.step_count();
+    if (arena.last_step().arrived[0]) {
+      arrival_step = arena.step_count();
+      arrival_bonus = arena.last_step().reward[0] - config.reward.w_goal * (before - goal_distance());
+    }
   }
   ASSERT_GT(arrival_step, 0);
+  EXPECT_LT(goal_distance(), config.episode.arrival_radius);
+  EXPECT_EQ(arena.last_step().collisions[0], 0);
+  EXPECT_NEAR(arrival_bonus, 0.05, 1e-5);  // r_arrival, paid once on the arrival step
   EXPECT_EQ(arena.last_step().terminal[0], 1);
   EXPECT_EQ(arena.last_step().active_before[0], 1);
   EXPECT_FALSE(arena.agent_active(0));
@@ -308,28 +322,100 @@ TEST(ArenaTest, ContinueModePaysArrivalEveryStepAndNeverTerminates) {
   config.episode.max_steps = 900;
   Arena arena(config);
   arena.reset(1);
+  const Vec2 g = arena.goal(0);
+  const auto goal_distance = [&] {
+    const AgentKinematics& k = arena.agent_kinematics(0);
+    return std::hypot(k.x - g.x, k.y - g.y);
+  };
+  // reward - w_goal * progress is what eq. 5 adds to the progress term: the
+  // arrival bonus inside the radius, 0 outside (agent 0 meets no danger).
   int rewarded_inside = 0;
+  int outside = 0;
   while (!arena.done()) {
     std::vector<float> a = go_to_goal_actions(arena);
     a[2] = a[3] = 0.0F;  // agent 1 never arrives
+    const double before = goal_distance();
     arena.step(a.data());
+    const double after = goal_distance();
     const StepResult& r = arena.last_step();
     EXPECT_EQ(r.terminal[0], 0);
     EXPECT_EQ(r.active_before[0], 1);
-    if (r.arrived[0]) {
+    ASSERT_EQ(r.collisions[0], 0) << "step " << arena.step_count();
+    const double bonus = r.reward[0] - config.reward.w_goal * (before - after);
+    if (after < config.episode.arrival_radius) {
+      EXPECT_TRUE(r.arrived[0]);
       EXPECT_TRUE(arena.agent_active(0));
-      const Vec2 g = arena.goal(0);
-      const AgentKinematics& k = arena.agent_kinematics(0);
-      if (std::hypot(k.x - g.x, k.y - g.y) < 0.03) {
-        ++rewarded_inside;
-        EXPECT_GT(r.reward[0], 0.05F - 100.0F * 0.0045F - 1e-4F);
-      }
+      EXPECT_NEAR(bonus, 0.05, 1e-5) << "step " << arena.step_count();
+      ++rewarded_inside;
+    } else {
+      EXPECT_NEAR(bonus, 0.0, 1e-5) << "step " << arena.step_count();
+      ++outside;
     }
   }
   EXPECT_GT(rewarded_inside, 100);
+  EXPECT_GT(outside, 100);
   EXPECT_TRUE(arena.truncated());
   EXPECT_FALSE(arena.metrics().success);
   EXPECT_TRUE(arena.metrics().agents[0].arrived);
+}
+
+// Free running (the lab emulator): robots drive on through their goals at
+// the last actions, far past max_steps, and the episode never ends.
+TEST(ArenaTest, FreeRunningNeverEndsAndRobotsDriveThroughTheirGoals) {
+  ScenarioConfig config;
+  config.agents.num_agents = 3;
+  config.arena.obstacles.clear();
+  config.starts.jitter = false;
+  config.episode.arrival_mode = ArrivalMode::kContinue;
+  config.episode.free_running = true;
+  config.episode.max_steps = 10;
+  Arena arena(config);
+  arena.reset(1);
+  // Agent 0 starts at (0.85, 0) facing its goal (-0.85, 0); agents 1 and 2
+  // (at +-120 degrees, 0.74 m off its path) stay put.
+  const std::vector<float> actions = {1.0F, 1.0F, 0.0F, 0.0F, 0.0F, 0.0F};
+  const int steps = 1000;  // 0.14 m/s x 32 s = 4.5 m of driving: through the goal and into the wall
+  int steps_in_wall_danger = 0;
+  for (int t = 0; t < steps; ++t) {
+    ASSERT_FALSE(arena.done()) << "step " << t;
+    arena.step(actions.data());
+    const StepResult& r = arena.last_step();
+    for (int i = 0; i < 3; ++i) {
+      const auto ui = static_cast<std::size_t>(i);
+      EXPECT_EQ(r.terminal[ui], 0);
+      EXPECT_EQ(r.truncated[ui], 0);
+      EXPECT_EQ(r.active_before[ui], 1);
+    }
+    steps_in_wall_danger += (r.danger_kinds[0] & kDangerWall) != 0 ? 1 : 0;
+  }
+  EXPECT_FALSE(arena.done());
+  EXPECT_FALSE(arena.truncated());
+  EXPECT_EQ(arena.step_count(), steps);
+  EXPECT_TRUE(arena.agent_arrived(0));
+  EXPECT_TRUE(arena.agent_active(0));
+  EXPECT_FALSE(arena.agent_arrived(1));
+  // Past the goal at x = -0.85, pressed against the wall at x = -1.
+  EXPECT_NEAR(arena.agent_kinematics(0).x, -1.0 + config.agents.radius, 2e-3);
+  EXPECT_GT(steps_in_wall_danger, 500);
+  EXPECT_DOUBLE_EQ(arena.agent_kinematics(1).x, arena.start(1).x);
+  const EpisodeMetrics m = arena.metrics();
+  EXPECT_EQ(m.steps, steps);
+  // Arrival after 1.7 m at 0.14 m/s: 380 steps of 0.032 s; danger counted before it only.
+  EXPECT_NEAR(m.agents[0].steps_to_arrival, config.min_steps_for(1.7 - 0.03), 2);
+  EXPECT_EQ(m.agents[0].steps_before_arrival, m.agents[0].steps_to_arrival);
+  EXPECT_EQ(m.agents[0].danger_steps, 0);
+  EXPECT_EQ(m.agents[1].steps_before_arrival, steps);
+}
+
+TEST(ArenaTest, FreeRunningNeedsContinueMode) {
+  ScenarioConfig config;
+  config.episode.free_running = true;  // arrival_mode stop
+  try {
+    Arena arena(config);
+    FAIL() << "free running in stop mode was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("episode.free_running"), std::string::npos) << e.what();
+  }
 }
 
 TEST(ArenaTest, CollisionsAreCountedAndPenalised) {
