@@ -249,7 +249,7 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
     return std::hypot(k.x - g.x, k.y - g.y);
   };
   int arrival_step = -1;
-  double arrival_bonus = 0.0;  // reward - w_goal * progress of the arrival step
+  double arrival_bonus = 0.0;  // the arrival step's reward without its progress and collision terms
   while (!arena.done() && arrival_step < 0) {
     std::vector<float> a = go_to_goal_actions(arena);
     a[2] = a[3] = 0.0F;
@@ -257,12 +257,12 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
     arena.step(a.data());
     if (arena.last_step().arrived[0]) {
       arrival_step = arena.step_count();
-      arrival_bonus = arena.last_step().reward[0] - config.reward.w_goal * (before - goal_distance());
+      arrival_bonus = arena.last_step().reward[0] - config.reward.w_goal * (before - goal_distance()) -
+                      config.reward.c_collision * arena.last_step().collisions[0];
     }
   }
   ASSERT_GT(arrival_step, 0);
   EXPECT_LT(goal_distance(), config.episode.arrival_radius);
-  EXPECT_EQ(arena.last_step().collisions[0], 0);
   EXPECT_NEAR(arrival_bonus, 0.05, 1e-5);  // r_arrival, paid once on the arrival step
   EXPECT_EQ(arena.last_step().terminal[0], 1);
   EXPECT_EQ(arena.last_step().active_before[0], 1);
@@ -327,8 +327,8 @@ TEST(ArenaTest, ContinueModePaysArrivalEveryStepAndNeverTerminates) {
     const AgentKinematics& k = arena.agent_kinematics(0);
     return std::hypot(k.x - g.x, k.y - g.y);
   };
-  // reward - w_goal * progress is what eq. 5 adds to the progress term: the
-  // arrival bonus inside the radius, 0 outside (agent 0 meets no danger).
+  // reward - w_goal * progress - c_collision * collisions is eq. 5's arrival
+  // term: r_arrival inside the radius, 0 outside.
   int rewarded_inside = 0;
   int outside = 0;
   while (!arena.done()) {
@@ -340,8 +340,8 @@ TEST(ArenaTest, ContinueModePaysArrivalEveryStepAndNeverTerminates) {
     const StepResult& r = arena.last_step();
     EXPECT_EQ(r.terminal[0], 0);
     EXPECT_EQ(r.active_before[0], 1);
-    ASSERT_EQ(r.collisions[0], 0) << "step " << arena.step_count();
-    const double bonus = r.reward[0] - config.reward.w_goal * (before - after);
+    const double bonus = r.reward[0] - config.reward.w_goal * (before - after) -
+                         config.reward.c_collision * r.collisions[0];
     if (after < config.episode.arrival_radius) {
       EXPECT_TRUE(r.arrived[0]);
       EXPECT_TRUE(arena.agent_active(0));
