@@ -3,6 +3,7 @@
 add_library(mact_gateway
   epuck_protocol.cpp
   mocap_frame.cpp
+  safety.cpp
   velocity_estimator.cpp
 )
 add_library(mact::gateway ALIAS mact_gateway)
