@@ -302,6 +302,27 @@ TEST(PpoTest, CheckpointRoundTripAndRefusal) {
   std::remove(path.c_str());
 }
 
+// A PPO checkpoint of another observation layout (same sizes, another
+// obs-spec hash) is refused naming the file and the field; the learner is unchanged.
+TEST(PpoTest, CheckpointWithAnotherObservationSpecIsRefused) {
+  PpoConfig config;
+  config.hidden_sizes = {16};
+  config.value_hidden_sizes = {16};
+  config.minibatch_size = 32;
+  config.obs_spec_hash = 0x5EC0001u;
+  const std::string path = temp_path("checkpoint_other_spec.bin");
+  Ppo(4, 2, config, 5).save_checkpoint(path);
+  PpoConfig other_spec = config;
+  other_spec.obs_spec_hash = 0x5EC0002u;
+  Ppo learner(4, 2, other_spec, 6);
+  const Eigen::VectorXf before = learner.policy_parameters();
+  expect_config_error([&] { learner.load_checkpoint(path); }, path);
+  expect_config_error([&] { learner.load_checkpoint(path); }, "obs_spec_hash");
+  EXPECT_EQ(learner.policy_parameters(), before);
+  EXPECT_NO_THROW(Ppo(4, 2, config, 7).load_checkpoint(path));
+  std::remove(path.c_str());
+}
+
 TEST(PpoTest, UpdateAllocatesNothingAfterTheFirst) {
   PpoConfig config;
   config.hidden_sizes = {32, 32};

@@ -240,6 +240,40 @@ TEST(SacTest, CheckpointRoundTripResumesExactly) {
   std::remove(path.c_str());
 }
 
+// A checkpoint of a learner trained on another observation layout (same
+// sizes, another obs-spec hash) is refused naming the file and the field, and
+// the learner keeps its parameters and update count.
+TEST(SacTest, CheckpointWithAnotherObservationSpecIsRefused) {
+  SacConfig config = small_config();
+  config.obs_spec_hash = 0x5EC0001u;
+  common::Rng rng(13);
+  const common::TransitionBatch batch = random_batch(32, 4, 2, rng);
+  Sac trained(4, 2, config, 1);
+  for (int i = 0; i < 2; ++i) trained.update(batch);
+  const std::string path = temp_path("checkpoint_other_spec");
+  trained.save_checkpoint(path);
+
+  SacConfig other_spec = config;
+  other_spec.obs_spec_hash = 0x5EC0002u;
+  Sac learner(4, 2, other_spec, 2);
+  const Eigen::VectorXf before = learner.policy().network().parameters();
+  try {
+    learner.load_checkpoint(path);
+    ADD_FAILURE() << "a checkpoint with another obs-spec hash was accepted";
+  } catch (const common::ConfigError& error) {
+    EXPECT_NE(std::string(error.what()).find(path), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("obs_spec_hash"), std::string::npos) << error.what();
+  }
+  EXPECT_EQ(learner.policy().network().parameters(), before);
+  EXPECT_EQ(learner.update_count(), 0);
+  EXPECT_EQ(learner.policy().obs_spec_hash(), 0x5EC0002u);
+  // The same file loads into a learner of the matching layout.
+  Sac matching(4, 2, config, 3);
+  matching.load_checkpoint(path);
+  EXPECT_EQ(matching.update_count(), 2);
+  std::remove(path.c_str());
+}
+
 TEST(SacTest, UpdateAllocatesNothingAfterConstruction) {
   SacConfig config;
   config.hidden_sizes = {256, 256};
