@@ -88,7 +88,8 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
 
 EvaluationResult evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
                           std::span<const std::uint64_t> seeds, int max_parallel,
-                          const std::function<void(const common::EpisodeMetrics&)>& on_episode) {
+                          const std::function<void(const common::EpisodeMetrics&)>& on_episode,
+                          EvaluationBatching batching) {
   MACT_CHECK(max_parallel >= 1) << "max_parallel = " << max_parallel;
   const common::ScenarioConfig config = evaluation_scenario(scenario);
   EvaluationResult result;
@@ -120,6 +121,13 @@ EvaluationResult evaluate(const common::ScenarioConfig& scenario, common::Policy
   const int obs_dim = slots.front().arena->obs_dim();
   common::RowMatrix obs;
   common::RowMatrix actions;
+  common::RowMatrix arena_obs;
+  common::RowMatrix arena_actions;
+  const auto act = [&](const common::RowMatrix& in, common::RowMatrix& out) {
+    policy.act(in, out);
+    MACT_CHECK(out.rows() == in.rows() && out.cols() == common::Arena::kActionDim)
+        << policy.name() << " returned " << out.rows() << "x" << out.cols();
+  };
   while (true) {
     int busy = 0;
     for (const auto& slot : slots) busy += slot.busy ? 1 : 0;
@@ -131,9 +139,16 @@ EvaluationResult evaluate(const common::ScenarioConfig& scenario, common::Policy
       std::copy_n(slot.arena->observations(), n * obs_dim, obs.data() + static_cast<std::ptrdiff_t>(row) * obs_dim);
       row += n;
     }
-    policy.act(obs, actions);
-    MACT_CHECK(actions.rows() == obs.rows() && actions.cols() == common::Arena::kActionDim)
-        << policy.name() << " returned " << actions.rows() << "x" << actions.cols();
+    if (batching == EvaluationBatching::kAcrossArenas) {
+      act(obs, actions);
+    } else {
+      actions.resize(busy * n, common::Arena::kActionDim);
+      for (int first = 0; first < busy * n; first += n) {
+        arena_obs = obs.middleRows(first, n);
+        act(arena_obs, arena_actions);
+        actions.middleRows(first, n) = arena_actions;
+      }
+    }
     row = 0;
     for (auto& slot : slots) {
       if (!slot.busy) continue;

@@ -67,13 +67,30 @@ struct Trajectory {
   std::vector<double> y;
 };
 
+/// How evaluate() passes the arenas' observations through the policy. A
+/// batched MLP product rounds a row differently depending on the rows around
+/// it (the size of the batch and the row's place in it: Eigen's kernels), and
+/// in closed loop one rounding difference grows into another episode.
+enum class EvaluationBatching {
+  /// One policy call per arena (its num_agents rows): each episode's metrics
+  /// depend only on the policy and its seed, bit for bit, whatever
+  /// max_parallel is and whichever episodes run beside it.
+  kPerArena,
+  /// One call over every busy arena: fewer, larger products, but an episode's
+  /// metrics depend on max_parallel and on its neighbours in the batch. The
+  /// trainers' learning curves use it (so their numbers stay those of the
+  /// runs in docs/RESULTS.md).
+  kAcrossArenas,
+};
+
 /// Runs `policy` on one episode per seed, `max_parallel` arenas at a time
-/// (their observations go through the policy as one batch). The scenario is
-/// used as given, except that arrival_mode is forced to stop.
-/// `on_episode` (optional) is called after each finished episode.
+/// (their observations batched as `batching` says). The scenario is used as
+/// given, except that arrival_mode is forced to stop. `on_episode` (optional)
+/// is called after each finished episode.
 EvaluationResult evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
                           std::span<const std::uint64_t> seeds, int max_parallel = 16,
-                          const std::function<void(const common::EpisodeMetrics&)>& on_episode = {});
+                          const std::function<void(const common::EpisodeMetrics&)>& on_episode = {},
+                          EvaluationBatching batching = EvaluationBatching::kPerArena);
 
 /// Runs one episode and returns its trajectory (and metrics through `metrics`).
 Trajectory record_trajectory(const common::ScenarioConfig& scenario, common::Policy& policy,

@@ -34,7 +34,10 @@ double TrainingRun::seconds() const {
 CurvePoint TrainingRun::evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
                                  std::int64_t env_steps, std::int64_t updates) {
   const double t_eval = seconds();
-  const actor::EvaluationResult eval = actor::evaluate(scenario, policy, eval_seeds_, 16);
+  // Batched across arenas as the curves in docs/RESULTS.md were measured;
+  // mact_evaluate batches per arena (parallel-independent metrics).
+  const actor::EvaluationResult eval = actor::evaluate(scenario, policy, eval_seeds_, 16, {},
+                                                       actor::EvaluationBatching::kAcrossArenas);
   CurvePoint p = curve_point(eval.summary, env_steps, seconds(), updates);
   last_eval_seconds_ = p.wall_seconds - t_eval;
   episodes_.flush_into(p);
