@@ -1,6 +1,7 @@
 # mact::gateway: mocap poses -> observations -> policy -> wheel commands for
 # E-puck2 robots, with the safety layer (all logic, testable without DDS).
 add_library(mact_gateway
+  epuck_link.cpp
   epuck_protocol.cpp
   mocap_frame.cpp
   safety.cpp
