@@ -1,7 +1,9 @@
 // mact_evaluate: runs policies (APF, ORCA, go-to-goal, learned SAC/MACT
 // policy files) through the evaluation protocol on one or more scenarios and
-// writes the comparison table (screen, CSV, JSON, Markdown), optionally with
-// trajectory plots of one evaluation seed (the paper's Fig. 4).
+// writes the comparison table (screen, CSV, JSON, Markdown), the same grouped
+// by method over training seeds (methods.md: Table 1's rows, policies named
+// <method>_s<seed>), optionally with trajectory plots of one evaluation seed
+// (the paper's Fig. 4).
 
 #include <CLI/CLI.hpp>
 
@@ -138,7 +140,9 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
   mact::actor::write_text_file(out_dir + "/results.json", mact::actor::format_json(rows));
   mact::actor::write_text_file(out_dir + "/results.md", mact::actor::format_markdown(rows));
   mact::actor::write_text_file(out_dir + "/episodes.csv", mact::actor::format_episodes_csv(evaluations));
-  std::printf("wrote %s/results.{csv,json,md} and episodes.csv\n", out_dir.c_str());
+  const std::vector<mact::actor::MethodRow> methods = mact::actor::build_method_table(rows);
+  mact::actor::write_text_file(out_dir + "/methods.md", mact::actor::format_method_markdown(methods));
+  std::printf("wrote %s/results.{csv,json,md}, episodes.csv and methods.md\n", out_dir.c_str());
   return 0;
 }
 

@@ -1,5 +1,6 @@
 #include "actor/evaluation_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -153,6 +154,98 @@ std::string format_markdown(std::span<const ReportRow> rows) {
         << fixed(r.near_misses, 2) << ") |\n";
   }
   out << "\n" << common_note(rows) << "\n";
+  return out.str();
+}
+
+std::string method_of(const std::string& policy) {
+  const std::size_t at = policy.rfind("_s");
+  if (at == std::string::npos || at == 0 || at + 2 == policy.size()) return policy;
+  for (std::size_t i = at + 2; i < policy.size(); ++i) {
+    if (policy[i] < '0' || policy[i] > '9') return policy;
+  }
+  return policy.substr(0, at);
+}
+
+std::vector<MethodRow> build_method_table(std::span<const ReportRow> rows) {
+  std::vector<MethodRow> methods;
+  // Running sums; the means are taken once every row is in.
+  const auto add = [](SeedSpread& spread, double value, bool first) {
+    spread.mean += value;
+    spread.min = first ? value : std::min(spread.min, value);
+    spread.max = first ? value : std::max(spread.max, value);
+  };
+  for (const ReportRow& row : rows) {
+    const std::string method = method_of(row.policy);
+    MethodRow* group = nullptr;
+    for (MethodRow& m : methods) {
+      if (m.scenario == row.scenario && m.method == method) group = &m;
+    }
+    if (!group) {
+      methods.push_back(MethodRow{});
+      group = &methods.back();
+      group->scenario = row.scenario;
+      group->method = method;
+      group->num_agents = row.num_agents;
+    }
+    MACT_CHECK(group->num_agents == row.num_agents)
+        << row.scenario << "/" << row.policy << ": " << row.num_agents << " agents, its method "
+        << group->num_agents;
+    const bool first = group->seeds == 0;
+    ++group->seeds;
+    add(group->success_rate, row.success_rate, first);
+    add(group->danger_rate, row.danger_rate, first);
+    add(group->danger_rate_agents, row.danger_rate_agents, first);
+    add(group->danger_rate_obstacles, row.danger_rate_obstacles, first);
+    add(group->collisions, row.collisions, first);
+    add(group->not_arrived, row.not_arrived, first);
+    add(group->near_misses, row.near_misses, first);
+    group->common_episodes = row.common_episodes;
+    add(group->extra_distance, row.common_episodes > 0 ? row.extra_distance : 0.0, first);
+    add(group->extra_steps, row.common_episodes > 0 ? row.extra_steps : 0.0, first);
+  }
+  for (MethodRow& m : methods) {
+    for (SeedSpread* spread :
+         {&m.success_rate, &m.danger_rate, &m.danger_rate_agents, &m.danger_rate_obstacles,
+          &m.collisions, &m.not_arrived, &m.near_misses, &m.extra_distance, &m.extra_steps}) {
+      spread->mean /= m.seeds;
+    }
+  }
+  return methods;
+}
+
+std::string format_method_markdown(std::span<const MethodRow> rows) {
+  const auto format = [](const char* pattern, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, pattern, value);
+    return std::string(buffer);
+  };
+  // "mean" or "mean (min..max)", each `pattern` of `scale` * value.
+  const auto cell = [&](const SeedSpread& spread, int seeds, double scale, const char* pattern) {
+    std::string text = format(pattern, scale * spread.mean);
+    if (seeds > 1) {
+      text += " (" + format(pattern, scale * spread.min) + ".." + format(pattern, scale * spread.max) + ")";
+    }
+    return text;
+  };
+  std::ostringstream out;
+  out << "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | "
+         "collisions / episode | not arrived / episode (within "
+      << fixed(kNearMissDistance * 100.0, 0)
+      << " cm) | extra distance (m) | extra steps | common episodes |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const MethodRow& m : rows) {
+    const bool solved = m.common_episodes > 0;
+    out << "| " << m.num_agents << " | " << m.method << " | " << m.seeds << " | "
+        << cell(m.success_rate, m.seeds, 100.0, "%.0f%%") << " | "
+        << cell(m.danger_rate, m.seeds, 100.0, "%.2f%%") << " | "
+        << format("%.2f%%", 100.0 * m.danger_rate_agents.mean) << " / "
+        << format("%.2f%%", 100.0 * m.danger_rate_obstacles.mean) << " | "
+        << cell(m.collisions, m.seeds, 1.0, "%.1f") << " | " << format("%.2f", m.not_arrived.mean)
+        << " (" << format("%.2f", m.near_misses.mean) << ") | "
+        << (solved ? cell(m.extra_distance, m.seeds, 1.0, "%.3f") : "n/a") << " | "
+        << (solved ? format("%.1f", m.extra_steps.mean) : "n/a") << " | " << m.common_episodes
+        << " |\n";
+  }
   return out.str();
 }
 

@@ -71,6 +71,49 @@ std::string format_json(std::span<const ReportRow> rows);
 /// Per-episode CSV of every (scenario, policy, seed).
 std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations);
 
+/// Table 1 groups the rows of one method's training seeds: a policy named
+/// "<method>_s<seed>" (deploy/table1.sh names them so) belongs to <method>;
+/// any other name is a method of its own ("mact_s2" -> "mact", "apf" -> "apf").
+std::string method_of(const std::string& policy);
+
+/// One quantity over a method's training seeds.
+struct SeedSpread {
+  double mean = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+
+/// A row of Table 1: one method on one scenario, over its seeds' ReportRows.
+struct MethodRow {
+  std::string scenario;
+  std::string method;
+  int num_agents = 0;
+  int seeds = 0;  ///< ReportRows grouped (training seeds)
+  SeedSpread success_rate;
+  SeedSpread danger_rate;
+  SeedSpread danger_rate_agents;
+  SeedSpread danger_rate_obstacles;
+  SeedSpread collisions;
+  SeedSpread not_arrived;
+  SeedSpread near_misses;
+  /// The scenario's common solved episodes; extra_distance and extra_steps
+  /// are over them and mean nothing when it is 0.
+  int common_episodes = 0;
+  SeedSpread extra_distance;  ///< metres, per agent
+  SeedSpread extra_steps;     ///< per agent
+};
+
+/// Groups `rows` by (scenario, method_of(policy)), in the order each group
+/// first appears; every group's rows must share their scenario's agent count.
+std::vector<MethodRow> build_method_table(std::span<const ReportRow> rows);
+
+/// Table 1 in Markdown: a header line, the separator, then one line per row:
+/// success, danger-state rate, collisions and extra distance as the mean over
+/// seeds with "(min..max)" after it when there are several seeds; danger with
+/// agents / obstacles, not arrived (near misses) and extra steps as means;
+/// "n/a" for time and distance without a common solved episode.
+std::string format_method_markdown(std::span<const MethodRow> rows);
+
 /// Trajectory CSV: header `step,x0,y0,x1,y1,...`, one row per step.
 std::string format_trajectory_csv(const Trajectory& trajectory);
 

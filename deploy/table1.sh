@@ -23,10 +23,7 @@ BUILD_DIR=${MACT_BUILD_DIR:-build}
 [ -x "$BUILD_DIR/actor/mact_evaluate" ] || bash deploy/build.sh
 mkdir -p "$out"
 table="$out/table1.md"
-{
-  echo "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | collisions / episode | not arrived / episode (within 5 cm) | extra distance (m) | extra steps | common episodes |"
-  echo "|---|---|---|---|---|---|---|---|---|---|---|"
-} > "$table"
+: > "$table"
 for n in 5 10; do
   policies=(--policy apf --policy orca)
   for algo in ppo sac mact; do
@@ -38,30 +35,11 @@ for n in 5 10; do
   done
   "$BUILD_DIR/actor/mact_evaluate" "${policies[@]}" --scenario "deploy/configs/scenario_${n}.yaml" \
     --episodes "$episodes" --trajectory 0 --out "$out/scenario_${n}"
-  # Group rows by method (policy name without _s<seed>): mean, min..max over seeds.
-  awk -F, -v n="$n" '
-    BEGIN { nf = split("success_rate danger_rate collisions extra_distance danger_rate_agents danger_rate_obstacles not_arrived near_misses", name, " ") }
-    NR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
-    { m = $col["policy"]; sub(/_s[0-9]+$/, "", m)
-      if (!(m in k)) order[++nm] = m
-      k[m]++; common[m] = $col["common_episodes"]
-      for (f = 1; f <= nf; f++) {
-        v = $col[name[f]] + 0; sum[m, f] += v
-        if (k[m] == 1 || v < lo[m, f]) lo[m, f] = v; if (k[m] == 1 || v > hi[m, f]) hi[m, f] = v }
-      es[m] += $col["extra_steps"] }
-    function cell(m, f, scale, fmt) {
-      s = sprintf(fmt, scale * sum[m, f] / k[m])
-      if (k[m] > 1) s = s sprintf(" (" fmt ".." fmt ")", scale * lo[m, f], scale * hi[m, f])
-      return s }
-    END { for (i = 1; i <= nm; i++) { m = order[i]
-      # Without a common solved episode there is nothing to compare: say so, do not print 0.
-      xd = common[m] > 0 ? cell(m, 4, 1, "%.3f") : "n/a"
-      xs = common[m] > 0 ? sprintf("%.1f", es[m] / k[m]) : "n/a"
-      split_cell = sprintf("%.2f%% / %.2f%%", 100 * sum[m, 5] / k[m], 100 * sum[m, 6] / k[m])
-      miss_cell = sprintf("%.2f (%.2f)", sum[m, 7] / k[m], sum[m, 8] / k[m])
-      printf "| %d | %s | %d | %s | %s | %s | %s | %s | %s | %s | %d |\n", n, m, k[m], cell(m, 1, 100, "%.0f%%"),
-        cell(m, 2, 100, "%.2f%%"), split_cell, cell(m, 3, 1, "%.1f"), miss_cell, xd, xs, common[m] } }
-  ' "$out/scenario_${n}/results.csv" >> "$table"
+  # Table 1's rows: mact_evaluate's methods.md groups the policies by method
+  # (name without _s<seed>): mean and min..max over seeds. One header.
+  methods="$out/scenario_${n}/methods.md"
+  [ -s "$table" ] || head -n 2 "$methods" > "$table"
+  tail -n +3 "$methods" >> "$table"
 done
 {
   echo ""

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "common/baselines/baselines_config.h"
@@ -112,6 +113,82 @@ TEST(EvaluationReportTest, NearMissesCountAgentsParkedNextToTheirGoal) {
   const std::string episodes = format_episodes_csv(all);
   EXPECT_NE(episodes.find(",near_misses\n"), std::string::npos);
   EXPECT_NE(episodes.find(",0,0,0,1\n"), std::string::npos) << episodes;
+}
+
+TEST(MethodTableTest, MethodIsThePolicyNameWithoutItsSeedSuffix) {
+  EXPECT_EQ(method_of("mact_s1"), "mact");
+  EXPECT_EQ(method_of("mact_s12"), "mact");
+  EXPECT_EQ(method_of("x_s1_s2"), "x_s1");
+  EXPECT_EQ(method_of("apf"), "apf");
+  EXPECT_EQ(method_of("sac_s"), "sac_s");
+  EXPECT_EQ(method_of("sac_sx"), "sac_sx");
+  EXPECT_EQ(method_of("_s1"), "_s1");
+}
+
+ReportRow row(const std::string& scenario, const std::string& policy, int agents, double success,
+              double danger, double danger_agents, double danger_obstacles, double collisions,
+              double not_arrived, double near_misses, int common, double extra_distance,
+              double extra_steps) {
+  ReportRow r;
+  r.scenario = scenario;
+  r.policy = policy;
+  r.num_agents = agents;
+  r.episodes = 20;
+  r.success_rate = success;
+  r.danger_rate = danger;
+  r.danger_rate_agents = danger_agents;
+  r.danger_rate_obstacles = danger_obstacles;
+  r.collisions = collisions;
+  r.not_arrived = not_arrived;
+  r.near_misses = near_misses;
+  r.common_episodes = common;
+  r.extra_distance = extra_distance;
+  r.extra_steps = extra_steps;
+  return r;
+}
+
+// Table 1 from a small fixture: three MACT seeds interleaved with other
+// methods, a single-seed method named with its seed, and a scenario without a
+// common solved episode (NaN time and distance).
+TEST(MethodTableTest, TableOneGroupsSeedsWithMeanAndSpread) {
+  const double nan = std::nan("");
+  const std::vector<ReportRow> rows = {
+      row("scenario_5", "apf", 5, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 14, 0.212, 136.6),
+      row("scenario_5", "mact_s1", 5, 0.9, 0.02, 0.015, 0.005, 3.0, 0.1, 0.05, 14, 0.100, 80.0),
+      row("scenario_5", "sac_s2", 5, 1.0, 0.0125, 0.01, 0.0025, 2.0, 0.0, 0.0, 14, 0.140, 70.0),
+      row("scenario_5", "mact_s2", 5, 1.0, 0.01, 0.005, 0.005, 1.0, 0.0, 0.0, 14, 0.130, 90.0),
+      row("scenario_5", "mact_s3", 5, 0.8, 0.06, 0.04, 0.02, 5.0, 0.2, 0.1, 14, 0.160, 100.0),
+      row("scenario_10", "orca", 10, 0.95, 0.0, 0.0, 0.0, 0.0, 0.05, 0.0, 0, nan, nan),
+      row("scenario_10", "mact_s1", 10, 0.5, 0.1, 0.07, 0.03, 20.0, 1.5, 0.25, 0, nan, nan),
+      row("scenario_10", "mact_s2", 10, 0.7, 0.05, 0.03, 0.02, 12.0, 0.5, 0.25, 0, nan, nan),
+  };
+  const std::vector<MethodRow> methods = build_method_table(rows);
+  ASSERT_EQ(methods.size(), 5U);
+  const MethodRow& mact = methods[1];
+  EXPECT_EQ(mact.method, "mact");
+  EXPECT_EQ(mact.scenario, "scenario_5");
+  EXPECT_EQ(mact.seeds, 3);
+  EXPECT_NEAR(mact.success_rate.mean, 0.9, 1e-12);
+  EXPECT_EQ(mact.success_rate.min, 0.8);
+  EXPECT_EQ(mact.success_rate.max, 1.0);
+  EXPECT_NEAR(mact.collisions.mean, 3.0, 1e-12);
+  EXPECT_NEAR(mact.extra_distance.mean, 0.13, 1e-12);
+  EXPECT_EQ(methods[4].seeds, 2);  // scenario_10's mact: its own group
+
+  const std::string table = format_method_markdown(methods);
+  const std::string expected =
+      "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | "
+      "collisions / episode | not arrived / episode (within 5 cm) | extra distance (m) | extra steps "
+      "| common episodes |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| 5 | apf | 1 | 100% | 0.00% | 0.00% / 0.00% | 0.0 | 0.00 (0.00) | 0.212 | 136.6 | 14 |\n"
+      "| 5 | mact | 3 | 90% (80%..100%) | 3.00% (1.00%..6.00%) | 2.00% / 1.00% | 3.0 (1.0..5.0) | "
+      "0.10 (0.05) | 0.130 (0.100..0.160) | 90.0 | 14 |\n"
+      "| 5 | sac | 1 | 100% | 1.25% | 1.00% / 0.25% | 2.0 | 0.00 (0.00) | 0.140 | 70.0 | 14 |\n"
+      "| 10 | orca | 1 | 95% | 0.00% | 0.00% / 0.00% | 0.0 | 0.05 (0.00) | n/a | n/a | 0 |\n"
+      "| 10 | mact | 2 | 60% (50%..70%) | 7.50% (5.00%..10.00%) | 5.00% / 2.50% | 16.0 (12.0..20.0) | "
+      "1.00 (0.25) | n/a | n/a | 0 |\n";
+  EXPECT_EQ(table, expected);
 }
 
 TEST(BaselinesConfigTest, TheShippedFileLoadsAndUnknownKeysAreRefused) {
