@@ -1,0 +1,324 @@
+#include "gateway/gateway_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <thread>
+
+#include <fastdds/dds/core/condition/WaitSet.hpp>
+#include <fastdds/dds/core/status/StatusMask.hpp>
+
+#include "common/baselines/baselines_config.h"
+#include "common/dds/endpoint.h"
+#include "common/dds/messages.h"
+#include "common/dds/participant.h"
+#include "common/dds/topics.h"
+#include "common/nn/gaussian_policy.h"
+#include "common/policy/policy_factory.h"
+#include "common/util/config_error.h"
+#include "gateway/epuck_link.h"
+#include "gateway/epuck_protocol.h"
+#include "gateway/gateway_core.h"
+#include "idl/estopPubSubTypes.h"
+#include "idl/mocapPubSubTypes.h"
+#include "idl/policyPubSubTypes.h"
+#include "idl/ros2_geometry_msgsPubSubTypes.h"
+#include "idl/wheel_cmdPubSubTypes.h"
+
+namespace mact::gateway {
+namespace {
+
+namespace dds = common::dds;
+namespace fdds = eprosima::fastdds::dds;
+using Clock = std::chrono::steady_clock;
+using PoseStampedType = geometry_msgs::msg::dds_::PoseStamped_PubSubType;
+using TwistType = geometry_msgs::msg::dds_::Twist_PubSubType;
+
+double seconds_since(Clock::time_point origin, Clock::time_point t) {
+  return std::chrono::duration<double>(t - origin).count();
+}
+
+/// A network received on a policy topic, owned.
+class ReceivedPolicy final : public common::Policy {
+ public:
+  ReceivedPolicy(common::GaussianPolicy network, std::string name)
+      : network_(std::move(network)), name_(std::move(name)) {}
+  std::string name() const override { return name_; }
+  std::uint64_t obs_spec_hash() const override { return network_.obs_spec_hash(); }
+  void act(const common::RowMatrix& obs, common::RowMatrix& actions) override {
+    network_.act_deterministic(obs, actions, workspace_);
+  }
+
+ private:
+  common::GaussianPolicy network_;
+  std::string name_;
+  common::PolicyWorkspace workspace_;
+};
+
+void attach(fdds::WaitSet& waitset, fdds::DataReader* reader) {
+  fdds::StatusCondition& condition = reader->get_statuscondition();
+  condition.set_enabled_statuses(fdds::StatusMask::data_available());
+  waitset.attach_condition(condition);
+}
+
+}  // namespace
+
+double percentile(std::vector<double> values, double p) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
+  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
+  return values[index];
+}
+
+GatewayService::GatewayService(const GatewayConfig& config) : config_(config) { config_.validate(); }
+
+void GatewayService::run() {
+  GatewayCore core(config_);
+  const int n = core.num_robots();
+  const std::string& prefix = config_.topic_prefix;
+
+  // The policy the lab chose (a bad file is a ConfigError before any DDS).
+  if (!config_.policy.spec.empty()) {
+    const common::BaselinesConfig baselines = common::load_baselines_config(config_.baselines_path);
+    std::string why;
+    if (!core.set_policy(common::make_policy(common::parse_policy_spec(config_.policy.spec), config_.scenario,
+                                             baselines),
+                         0, why)) {
+      throw common::ConfigError("policy " + config_.policy.spec + ": " + why);
+    }
+  }
+
+  dds::Participant participant(config_.domain);
+  fdds::WaitSet waitset;
+  std::unique_ptr<dds::Reader<mact::msg::MocapPosePubSubType>> mocap_reader;
+  std::vector<std::unique_ptr<dds::Reader<PoseStampedType>>> ros2_readers;
+  if (config_.mocap.input == MocapInput::kMact) {
+    mocap_reader = std::make_unique<dds::Reader<mact::msg::MocapPosePubSubType>>(
+        participant, dds::topic_name(prefix, dds::kMocapTopic), dds::kMocapQos.reader);
+    attach(waitset, mocap_reader->native());
+  } else {
+    for (int i = 0; i < n; ++i) {
+      ros2_readers.push_back(std::make_unique<dds::Reader<PoseStampedType>>(
+          participant, dds::ros2_topic_name(config_.mocap.ros2_prefix + "/", core.robot(i).body + "/pose"),
+          dds::kMocapQos.reader));
+      attach(waitset, ros2_readers.back()->native());
+    }
+  }
+  dds::Reader<mact::msg::EStopPubSubType> estop_reader(participant, dds::topic_name(prefix, dds::kEStopTopic),
+                                                       dds::kEStopQos.reader);
+  attach(waitset, estop_reader.native());
+  std::unique_ptr<dds::Reader<mact::msg::PolicyPubSubType>> policy_reader;
+  if (config_.policy.source != PolicySource::kFile) {
+    const std::string_view topic =
+        config_.policy.source == PolicySource::kLive ? dds::kPolicyTopic : dds::kPromotedPolicyTopic;
+    policy_reader = std::make_unique<dds::Reader<mact::msg::PolicyPubSubType>>(
+        participant, dds::topic_name(prefix, topic), dds::kPolicyQos.reader);
+    attach(waitset, policy_reader->native());
+  }
+
+  std::unique_ptr<dds::Writer<mact::msg::WheelCmdPubSubType>> wheel_writer;
+  if (config_.outputs.wheel_cmd) {
+    wheel_writer = std::make_unique<dds::Writer<mact::msg::WheelCmdPubSubType>>(
+        participant, dds::topic_name(prefix, dds::kWheelCmdTopic), dds::kWheelCmdQos.writer);
+  }
+  std::vector<std::unique_ptr<dds::Writer<TwistType>>> cmd_vel_writers;
+  if (config_.outputs.cmd_vel) {
+    for (int i = 0; i < n; ++i) {
+      cmd_vel_writers.push_back(std::make_unique<dds::Writer<TwistType>>(
+          participant, dds::ros2_topic_name("", core.robot(i).body + "/cmd_vel"), dds::kWheelCmdQos.writer));
+    }
+  }
+  std::vector<std::unique_ptr<EpuckLink>> links(static_cast<std::size_t>(n));
+  if (config_.outputs.tcp) {
+    for (int i = 0; i < n; ++i) {
+      if (core.robot(i).tcp.empty()) continue;
+      std::string host;
+      int port = 0;
+      parse_tcp_address(core.robot(i).tcp, "robot " + std::to_string(core.robot(i).id) + " tcp", host, port);
+      links[static_cast<std::size_t>(i)] = std::make_unique<EpuckLink>(host, port, config_.outputs.link);
+    }
+  }
+
+  const auto origin = Clock::now();
+  auto now_s = [&] { return seconds_since(origin, Clock::now()); };
+  const double period = config_.period();
+  spdlog::info("gateway: {} robots, policy {} ({}), mocap {}, control every {:.1f} ms, outputs{}{}{}, domain {}", n,
+               core.policy_name(), to_string(config_.policy.source),
+               config_.mocap.input == MocapInput::kMact ? dds::topic_name(prefix, dds::kMocapTopic)
+                                                        : "rt/" + config_.mocap.ros2_prefix + "/<body>/pose",
+               period * 1e3, wheel_writer ? " wheel_cmd" : "", cmd_vel_writers.empty() ? "" : " cmd_vel",
+               config_.outputs.tcp ? " tcp" : "", config_.domain);
+
+  mact::msg::MocapPose pose_msg;
+  geometry_msgs::msg::dds_::PoseStamped_ ros2_pose;
+  mact::msg::EStop estop_msg;
+  mact::msg::Policy policy_msg;
+  mact::msg::WheelCmd wheel_msg;
+  geometry_msgs::msg::dds_::Twist_ twist_msg;
+  const std::uint64_t lab_hash = core.obs_spec().hash();
+
+  auto send = [&](const std::vector<RobotCommand>& commands, bool blocking) {
+    const double t = now_s();
+    const std::int64_t stamp = dds::now_ns();
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+      const RobotCommand& c = commands[i];
+      if (wheel_writer) {
+        wheel_msg.robot_id(c.robot_id);
+        wheel_msg.left(static_cast<float>(c.speeds.left));
+        wheel_msg.right(static_cast<float>(c.speeds.right));
+        wheel_msg.policy_version(c.policy_version);
+        wheel_msg.stamp_ns(stamp);
+        wheel_msg.step(c.step);
+        wheel_msg.stop_reasons(c.reasons);
+        wheel_writer->write(wheel_msg);
+      }
+      if (!cmd_vel_writers.empty()) {
+        const common::BodyTwist twist = common::wheels_to_twist(c.speeds, config_.scenario.agents.axle_length);
+        twist_msg.linear().x(twist.v);
+        twist_msg.angular().z(twist.omega);
+        cmd_vel_writers[i]->write(twist_msg);
+      }
+      if (EpuckLink* link = links[i].get()) {
+        EpuckCommand packet;
+        packet.left_steps = speed_to_steps(c.speeds.left, config_.outputs.epuck);
+        packet.right_steps = speed_to_steps(c.speeds.right, config_.outputs.epuck);
+        if (blocking) {
+          if (!link->send_blocking(encode(packet), std::chrono::milliseconds(300))) {
+            spdlog::warn("gateway: robot {} ({}): could not send the stop packet", c.robot_id, link->endpoint());
+          }
+        } else {
+          link->send(encode(packet), t);
+        }
+      }
+    }
+  };
+
+  auto take_policies = [&] {
+    if (!policy_reader) return;
+    bool got = false;
+    while (policy_reader->take(policy_msg)) got = true;  // keep-last 1: the newest matters
+    if (!got) return;
+    if (config_.policy.source == PolicySource::kLive && core.has_policy() &&
+        policy_msg.version() <= core.policy_version()) {
+      return;
+    }
+    std::string why;
+    std::optional<common::GaussianPolicy> network = dds::from_msg(policy_msg, lab_hash, why);
+    if (network && (network->obs_dim() != core.obs_spec().dim() || network->act_dim() != 2)) {
+      why = "network of " + std::to_string(network->obs_dim()) + " inputs, " + std::to_string(network->act_dim()) +
+            " outputs; the lab's observation has " + std::to_string(core.obs_spec().dim());
+      network.reset();
+    }
+    const std::string name = config_.policy.source == PolicySource::kLive ? "live" : "promoted";
+    if (network && core.set_policy(std::make_unique<ReceivedPolicy>(std::move(*network), name), policy_msg.version(),
+                                   why)) {
+      ++counters_.policies_applied;
+      spdlog::info("gateway: {} policy version {} in use (from step {})", name, policy_msg.version(),
+                   core.counters().steps + 1);
+    } else {
+      ++counters_.policies_refused;
+      spdlog::warn("gateway: refused {} policy version {}: {}; policy {} v{} stays", name, policy_msg.version(), why,
+                   core.policy_name(), core.policy_version());
+    }
+  };
+
+  auto take_estops = [&] {
+    while (estop_reader.take(estop_msg)) {
+      const bool was = core.estop().active();
+      core.on_estop(estop_msg.source(), estop_msg.active());
+      if (estop_msg.active()) {
+        spdlog::warn("gateway: E-STOP by '{}': {}", estop_msg.source(), estop_msg.reason());
+      } else {
+        spdlog::info("gateway: e-stop released by '{}'{}", estop_msg.source(),
+                     core.estop().active() ? " (still stopped by others)" : "");
+      }
+      if (was && !core.estop().active()) spdlog::info("gateway: no e-stop active: robots may move");
+    }
+  };
+
+  // Returns the receive time of the newest pose taken (nullopt: none).
+  auto take_poses = [&]() -> std::optional<double> {
+    std::optional<double> newest;
+    if (mocap_reader) {
+      while (mocap_reader->take(pose_msg)) {
+        const double t = now_s();
+        const std::optional<int> robot = core.robot_by_id(pose_msg.id());
+        if (!robot || !pose_msg.valid()) continue;
+        if (core.on_pose(*robot, static_cast<double>(pose_msg.stamp_ns()) * 1e-9, pose_msg.x(), pose_msg.y(),
+                         pose_msg.yaw(), t)) {
+          newest = t;
+        }
+      }
+    }
+    for (int i = 0; i < static_cast<int>(ros2_readers.size()); ++i) {
+      while (ros2_readers[static_cast<std::size_t>(i)]->take(ros2_pose)) {
+        const double t = now_s();
+        const auto& q = ros2_pose.pose().orientation();
+        const std::optional<double> yaw = yaw_from_quaternion(q.x(), q.y(), q.z(), q.w());
+        if (!yaw) continue;
+        const auto& stamp = ros2_pose.header().stamp();
+        const double capture = static_cast<double>(stamp.sec()) + 1e-9 * static_cast<double>(stamp.nanosec());
+        if (core.on_pose(i, capture, ros2_pose.pose().position().x(), ros2_pose.pose().position().y(), *yaw, t)) {
+          newest = t;
+        }
+      }
+    }
+    return newest;
+  };
+
+  double next_step = now_s() + period;
+  double next_status = now_s() + config_.status_period;
+  // When poses stop, a step still runs this long after it was due.
+  const double timer_grace = std::min(0.5 * config_.safety.stale_pose_timeout, period);
+  fdds::ConditionSeq active;
+  while (!stop_.load()) {
+    const double wait = std::clamp(next_step + timer_grace - now_s(), 0.0, 0.05);
+    waitset.wait(active, eprosima::fastrtps::Duration_t(wait));
+    take_estops();
+    const std::optional<double> pose_received = take_poses();
+    const double t = now_s();
+    if (t < next_step || (!pose_received && t < next_step + timer_grace)) continue;
+    take_policies();  // between steps: a swap never happens during one
+    send(core.step(t), false);
+    ++counters_.steps;
+    if (pose_received) counters_.latency_ms.push_back((now_s() - *pose_received) * 1e3);
+    next_step += period;
+    if (next_step < t) next_step = t + period;  // fell behind: do not burst
+    if (t >= next_status) {
+      next_status = t + config_.status_period;
+      int moving = 0;
+      std::string stopped;
+      const std::vector<RobotCommand>& last = core.last_commands();
+      for (const RobotCommand& c : last) {
+        if (c.reasons == kStopNone) {
+          ++moving;
+        } else if (c.reasons != kStopArrived) {
+          stopped += " " + std::to_string(c.robot_id) + " (" + describe_stop_reasons(c.reasons) + ")";
+        }
+      }
+      const std::size_t k = std::min<std::size_t>(counters_.latency_ms.size(), 2000);
+      const std::vector<double> recent(counters_.latency_ms.end() - static_cast<std::ptrdiff_t>(k),
+                                       counters_.latency_ms.end());
+      spdlog::info("gateway: step {}, policy {} v{}, {} of {} moving{}{}; pose-in to command-out p50 {:.2f} ms, "
+                   "p99 {:.2f} ms", core.counters().steps, core.policy_name(), core.policy_version(), moving, n,
+                   stopped.empty() ? "" : ", stopped:", stopped, percentile(recent, 50), percentile(recent, 99));
+    }
+  }
+
+  // Every robot to zero, on every output, before returning.
+  send(core.stop_all(), true);
+  if (wheel_writer) wheel_writer->wait_for_acknowledgments(std::chrono::milliseconds(500));
+  for (auto& w : cmd_vel_writers) w->wait_for_acknowledgments(std::chrono::milliseconds(200));
+  spdlog::info("gateway: stopped every robot; done: {} control steps, {} policies applied, {} refused, pose-in to "
+               "command-out p50 {:.3f} ms p99 {:.3f} ms over {} steps",
+               counters_.steps, counters_.policies_applied, counters_.policies_refused,
+               percentile(counters_.latency_ms, 50), percentile(counters_.latency_ms, 99),
+               counters_.latency_ms.size());
+}
+
+}  // namespace mact::gateway
