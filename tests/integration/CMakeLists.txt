@@ -18,3 +18,10 @@ set_tests_properties(service_test PROPERTIES LABELS integration TIMEOUT 400 SKIP
 add_test(NAME multihost_test COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/multihost_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(multihost_test PROPERTIES LABELS integration TIMEOUT 200 SKIP_RETURN_CODE 77
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+# mact_evaluate and mact_train given bad policy / checkpoint files (no DDS).
+mact_add_test(NAME policy_files_test SOURCES policy_files_test.cpp
+  LIBS mact::process mact::local_trainer LABEL integration TIMEOUT 300)
+target_compile_definitions(policy_files_test PRIVATE MACT_EVALUATE="$<TARGET_FILE:mact_evaluate>"
+  MACT_TRAIN="$<TARGET_FILE:mact_train>")
+add_dependencies(policy_files_test mact_evaluate mact_train)
