@@ -24,6 +24,7 @@
 #include "common/sim/arena.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/config_error.h"
+#include "common/util/sha256.h"
 
 namespace {
 
@@ -102,6 +103,10 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
       baselines_path.empty() ? mact::common::BaselinesConfig{}
                              : mact::common::load_baselines_config(baselines_path);
 
+  // What each row was made by: the SHA-256 of every policy file, hashed once
+  // it has loaded (so a bad file is reported by the loader).
+  std::vector<std::string> sha256(specs.size());
+
   const std::vector<std::uint64_t> seeds = mact::actor::evaluation_seeds(episodes);
   std::vector<mact::actor::ScenarioEvaluation> evaluations;
   const auto start = std::chrono::steady_clock::now();
@@ -110,12 +115,16 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
     mact::actor::ScenarioEvaluation evaluation;
     evaluation.scenario = scenario_name(path);
     evaluation.num_agents = scenario.agents.num_agents;
-    for (const PolicySpec& spec : specs) {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const PolicySpec& spec = specs[i];
       const std::unique_ptr<mact::common::Policy> policy =
           mact::common::make_policy(spec, scenario, baselines);
+      if (!spec.file.empty() && sha256[i].empty()) sha256[i] = mact::common::sha256_file_hex(spec.file);
       const auto t0 = std::chrono::steady_clock::now();
       mact::actor::PolicyEvaluation result;
       result.policy = spec.name;
+      result.policy_file = spec.file;
+      result.policy_sha256 = sha256[i];
       result.result = mact::actor::evaluate(scenario, *policy, seeds, parallel);
       result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%s / %s: %d episodes, success %.3f, %.1f s\n", evaluation.scenario.c_str(),

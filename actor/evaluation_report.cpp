@@ -39,6 +39,26 @@ std::string json_string(const std::string& text) {
   return out + "\"";
 }
 
+// A CSV field: quoted (quotes doubled) when it holds a comma, quote or newline.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// The first 12 hex digits of a SHA-256 (enough to tell files apart in a table).
+constexpr std::size_t kShortHash = 12;
+
+// "path (sha256 0123456789ab)", or "-" for a controller without a file.
+std::string file_cell(const std::string& file, const std::string& sha256) {
+  if (file.empty()) return "-";
+  return file + " (sha256 " + sha256.substr(0, kShortHash) + ")";
+}
+
 std::string pad(const std::string& text, std::size_t width, bool left = false) {
   if (text.size() >= width) return text;
   const std::string fill(width - text.size(), ' ');
@@ -100,6 +120,8 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
       row.collisions = all.collisions;
       row.common_episodes = static_cast<int>(common.size());
       row.wall_seconds = p.wall_seconds;
+      row.policy_file = p.policy_file;
+      row.policy_sha256 = p.policy_sha256;
       if (common.empty()) {
         row.extra_distance = row.extra_steps = row.path_length = row.last_arrival_time = kNaN;
       } else {
@@ -133,6 +155,16 @@ std::string format_table(std::span<const ReportRow> rows) {
         << pad(fixed(r.last_arrival_time, 2), 9) << pad(fixed(r.wall_seconds, 1), 8) << "\n";
   }
   out << common_note(rows) << "\n";
+  std::vector<std::string> listed;
+  for (const ReportRow& r : rows) {
+    if (r.policy_file.empty()) continue;
+    const std::string line = "policy " + r.policy + ": " + r.policy_file + " sha256 " + r.policy_sha256;
+    bool seen = false;
+    for (const std::string& l : listed) seen = seen || l == line;
+    if (seen) continue;
+    listed.push_back(line);
+    out << line << "\n";
+  }
   return out.str();
 }
 
@@ -141,8 +173,8 @@ std::string format_markdown(std::span<const ReportRow> rows) {
   out << "| scenario | policy | N | episodes | success | danger-state rate | collisions / episode | "
          "common episodes | extra distance (m) | extra steps | path length (m) | time to goal, last "
          "agent (s) | danger with agents / obstacles / walls | not arrived / episode (within "
-      << fixed(kNearMissDistance * 100.0, 0) << " cm) |\n";
-  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      << fixed(kNearMissDistance * 100.0, 0) << " cm) | policy file (sha256) |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const ReportRow& r : rows) {
     out << "| " << r.scenario << " | " << r.policy << " | " << r.num_agents << " | " << r.episodes
         << " | " << fixed(r.success_rate, 3) << " | " << fixed(r.danger_rate, 4) << " | "
@@ -151,7 +183,7 @@ std::string format_markdown(std::span<const ReportRow> rows) {
         << fixed(r.path_length, 3) << " | " << fixed(r.last_arrival_time, 2) << " | "
         << fixed(r.danger_rate_agents, 4) << " / " << fixed(r.danger_rate_obstacles, 4) << " / "
         << fixed(r.danger_rate_walls, 4) << " | " << fixed(r.not_arrived, 2) << " ("
-        << fixed(r.near_misses, 2) << ") |\n";
+        << fixed(r.near_misses, 2) << ") | " << file_cell(r.policy_file, r.policy_sha256) << " |\n";
   }
   out << "\n" << common_note(rows) << "\n";
   return out.str();
@@ -200,6 +232,8 @@ std::vector<MethodRow> build_method_table(std::span<const ReportRow> rows) {
     add(group->not_arrived, row.not_arrived, first);
     add(group->near_misses, row.near_misses, first);
     group->common_episodes = row.common_episodes;
+    group->policies.push_back(row.policy);
+    group->policy_sha256.push_back(row.policy_sha256);
     add(group->extra_distance, row.common_episodes > 0 ? row.extra_distance : 0.0, first);
     add(group->extra_steps, row.common_episodes > 0 ? row.extra_steps : 0.0, first);
   }
@@ -231,8 +265,8 @@ std::string format_method_markdown(std::span<const MethodRow> rows) {
   out << "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | "
          "collisions / episode | not arrived / episode (within "
       << fixed(kNearMissDistance * 100.0, 0)
-      << " cm) | extra distance (m) | extra steps | common episodes |\n";
-  out << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      << " cm) | extra distance (m) | extra steps | common episodes | policy files (sha256) |\n";
+  out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodRow& m : rows) {
     const bool solved = m.common_episodes > 0;
     out << "| " << m.num_agents << " | " << m.method << " | " << m.seeds << " | "
@@ -244,7 +278,13 @@ std::string format_method_markdown(std::span<const MethodRow> rows) {
         << " (" << format("%.2f", m.near_misses.mean) << ") | "
         << (solved ? cell(m.extra_distance, m.seeds, 1.0, "%.3f") : "n/a") << " | "
         << (solved ? format("%.1f", m.extra_steps.mean) : "n/a") << " | " << m.common_episodes
-        << " |\n";
+        << " | ";
+    std::string files;
+    for (std::size_t i = 0; i < m.policies.size(); ++i) {
+      if (m.policy_sha256[i].empty()) continue;
+      files += (files.empty() ? "" : ", ") + m.policies[i] + " " + m.policy_sha256[i].substr(0, kShortHash);
+    }
+    out << (files.empty() ? "-" : files) << " |\n";
   }
   return out.str();
 }
@@ -253,7 +293,8 @@ std::string format_csv(std::span<const ReportRow> rows) {
   std::ostringstream out;
   out << "scenario,policy,num_agents,episodes,success_rate,danger_rate,collisions,common_episodes,"
          "extra_distance,extra_steps,path_length,last_arrival_time,wall_seconds,"
-         "danger_rate_agents,danger_rate_obstacles,danger_rate_walls,not_arrived,near_misses\n";
+         "danger_rate_agents,danger_rate_obstacles,danger_rate_walls,not_arrived,near_misses,"
+         "policy_file,policy_sha256\n";
   for (const ReportRow& r : rows) {
     out << r.scenario << ',' << r.policy << ',' << r.num_agents << ',' << r.episodes << ','
         << json_number(r.success_rate) << ',' << json_number(r.danger_rate) << ','
@@ -264,7 +305,8 @@ std::string format_csv(std::span<const ReportRow> rows) {
         << (std::isfinite(r.last_arrival_time) ? json_number(r.last_arrival_time) : "") << ','
         << json_number(r.wall_seconds) << ',' << json_number(r.danger_rate_agents) << ','
         << json_number(r.danger_rate_obstacles) << ',' << json_number(r.danger_rate_walls) << ','
-        << json_number(r.not_arrived) << ',' << json_number(r.near_misses) << '\n';
+        << json_number(r.not_arrived) << ',' << json_number(r.near_misses) << ','
+        << csv_field(r.policy_file) << ',' << r.policy_sha256 << '\n';
   }
   return out.str();
 }
@@ -289,7 +331,10 @@ std::string format_json(std::span<const ReportRow> rows) {
         << ", \"extra_steps\": " << json_number(r.extra_steps)
         << ", \"path_length\": " << json_number(r.path_length)
         << ", \"last_arrival_time\": " << json_number(r.last_arrival_time)
-        << ", \"wall_seconds\": " << json_number(r.wall_seconds) << "}"
+        << ", \"wall_seconds\": " << json_number(r.wall_seconds)
+        << ", \"policy_file\": " << (r.policy_file.empty() ? "null" : json_string(r.policy_file))
+        << ", \"policy_sha256\": " << (r.policy_sha256.empty() ? "null" : json_string(r.policy_sha256))
+        << "}"
         << (i + 1 < rows.size() ? "," : "") << "\n";
   }
   out << "  ]\n}\n";

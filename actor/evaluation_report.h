@@ -19,6 +19,11 @@ struct PolicyEvaluation {
   std::string policy;
   EvaluationResult result;
   double wall_seconds = 0.0;
+  /// The file a learned policy was loaded from and the SHA-256 of its bytes
+  /// (64 hex digits, as `sha256sum` prints it); both empty for a controller
+  /// built without a file (apf, orca, go_to_goal).
+  std::string policy_file;
+  std::string policy_sha256;
 };
 
 /// Every policy on one scenario, all on the same seed list.
@@ -57,15 +62,22 @@ struct ReportRow {
   double path_length = 0.0;        ///< metres, per agent
   double last_arrival_time = 0.0;  ///< seconds until the last agent arrived
   double wall_seconds = 0.0;       ///< time the evaluation took
+  /// What produced the row: PolicyEvaluation::policy_file and policy_sha256.
+  std::string policy_file;
+  std::string policy_sha256;
 };
 
 /// One row per (scenario, policy), scenarios in input order.
 std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluations);
 
-/// A fixed-width table for the terminal, with the common-episode note.
+/// A fixed-width table for the terminal, with the common-episode note and a
+/// line per policy file (its path and SHA-256).
 std::string format_table(std::span<const ReportRow> rows);
-/// Markdown table with the common-episode note.
+/// Markdown table with the common-episode note; its last column names the
+/// policy file and the first 12 hex digits of its SHA-256.
 std::string format_markdown(std::span<const ReportRow> rows);
+/// CSV; the last two columns are policy_file and policy_sha256 (quoted when
+/// the path holds a comma or a quote).
 std::string format_csv(std::span<const ReportRow> rows);
 std::string format_json(std::span<const ReportRow> rows);
 /// Per-episode CSV of every (scenario, policy, seed).
@@ -101,6 +113,9 @@ struct MethodRow {
   int common_episodes = 0;
   SeedSpread extra_distance;  ///< metres, per agent
   SeedSpread extra_steps;     ///< per agent
+  /// The grouped rows' policy names and their files' SHA-256 (empty without a file).
+  std::vector<std::string> policies;
+  std::vector<std::string> policy_sha256;
 };
 
 /// Groups `rows` by (scenario, method_of(policy)), in the order each group
@@ -111,7 +126,9 @@ std::vector<MethodRow> build_method_table(std::span<const ReportRow> rows);
 /// success, danger-state rate, collisions and extra distance as the mean over
 /// seeds with "(min..max)" after it when there are several seeds; danger with
 /// agents / obstacles, not arrived (near misses) and extra steps as means;
-/// "n/a" for time and distance without a common solved episode.
+/// "n/a" for time and distance without a common solved episode; the last
+/// column lists each seed's policy with the first 12 hex digits of its file's
+/// SHA-256 ("-" for controllers without a file).
 std::string format_method_markdown(std::span<const MethodRow> rows);
 
 /// Trajectory CSV: header `step,x0,y0,x1,y1,...`, one row per step.

@@ -3,6 +3,7 @@
 add_library(mact_util
   util/config_error.cpp
   util/yaml_fields.cpp
+  util/sha256.cpp
 )
 add_library(mact::util ALIAS mact_util)
 target_include_directories(mact_util PUBLIC ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,8 @@
 # TRAINED_ON (e.g. 10): evaluate the policies trained on that many agents
 # (RUN_DIR/<TRAINED_ON>_<algorithm>_s<seed>) on both scenarios; the table says so.
 # Writes OUT/scenario_<n>/results.{csv,md,json} (one row per policy and seed),
-# OUT/table1.md (methods: mean over seeds, min..max spread, seed count), a
+# OUT/table1.md (methods: mean over seeds, min..max spread, seed count, each
+# seed's policy file by its SHA-256; results.csv has the paths), a
 # trajectory figure per scenario (evaluation seed index 0; the paper's Fig. 4)
 # and, from the runs' curve.csv files, the learning curves (Fig. 3) and their
 # summary (deploy/summarize_learning.sh RUN_DIR OUT).

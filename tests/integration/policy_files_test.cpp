@@ -18,6 +18,7 @@
 #include "common/sim/observation.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/rng.h"
+#include "common/util/sha256.h"
 #include "learner/local_trainer.h"
 #include "learner/sac.h"
 #include "tests/common/process/process_test_util.h"
@@ -116,7 +117,10 @@ TEST_F(PolicyFilesTest, EvaluateRefusesBadPolicyFilesNamingThem) {
   common::GaussianPolicy(spec_.dim(), 2, {32, 32}, spec_.hash(), rng).save(good);
   const Outcome ok = evaluate(good, 4, dir_.file("eval_ok"));
   ASSERT_EQ(ok.exit_code, 0) << ok.output;
-  EXPECT_FALSE(read_file(dir_.file("eval_ok/results.csv")).empty());
+  // The row names the file and its SHA-256.
+  const std::string results = read_file(dir_.file("eval_ok/results.csv"));
+  EXPECT_NE(results.find("," + good + "," + common::sha256_file_hex(good) + "\n"), std::string::npos)
+      << results;
 
   const std::string missing = dir_.file("missing.bin");
   EXPECT_REFUSED(evaluate(missing, 4, dir_.file("eval_missing")), missing);

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/baselines/baselines_config.h"
@@ -39,6 +40,16 @@ EvaluationResult result(std::vector<common::EpisodeMetrics> episodes) {
   return r;
 }
 
+PolicyEvaluation named(const std::string& name, EvaluationResult r, const std::string& file = "",
+                       const std::string& sha256 = "") {
+  PolicyEvaluation p;
+  p.policy = name;
+  p.result = std::move(r);
+  p.policy_file = file;
+  p.policy_sha256 = sha256;
+  return p;
+}
+
 TEST(EvaluationReportTest, CommonSolvedEpisodesAreTheIntersection) {
   const EvaluationResult a = result({episode(true, 1, 0.1, 1, 10), episode(true, 2, 0.2, 2, 20),
                                      episode(false, 3, 0.3, 3, 30), episode(true, 4, 0.4, 4, 40)});
@@ -55,10 +66,10 @@ TEST(EvaluationReportTest, TimeAndDistanceOnlyOverCommonEpisodesSuccessOverAll) 
   ScenarioEvaluation s;
   s.scenario = "toy";
   s.num_agents = 1;
-  s.policies.push_back({"a", result({episode(true, 1, 0.1, 1, 10), episode(true, 2, 0.2, 2, 20, 0.5, 3),
-                                     episode(false, 3, 0.3, 3, 30), episode(true, 4, 0.4, 4, 40)}), 0.0});
-  s.policies.push_back({"b", result({episode(true, 1, 0.1, 1, 12), episode(false, 2, 0.2, 2, 20),
-                                     episode(true, 3, 0.3, 3, 30), episode(true, 5, 0.5, 5, 50)}), 0.0});
+  s.policies.push_back(named("a", result({episode(true, 1, 0.1, 1, 10), episode(true, 2, 0.2, 2, 20, 0.5, 3),
+                                     episode(false, 3, 0.3, 3, 30), episode(true, 4, 0.4, 4, 40)})));
+  s.policies.push_back(named("b", result({episode(true, 1, 0.1, 1, 12), episode(false, 2, 0.2, 2, 20),
+                                     episode(true, 3, 0.3, 3, 30), episode(true, 5, 0.5, 5, 50)})));
   const std::vector<ScenarioEvaluation> all = {s};
   const std::vector<ReportRow> rows = build_report(all);
   ASSERT_EQ(rows.size(), 2U);
@@ -83,8 +94,8 @@ TEST(EvaluationReportTest, TimeAndDistanceOnlyOverCommonEpisodesSuccessOverAll) 
 TEST(EvaluationReportTest, NoCommonEpisodeGivesEmptyCells) {
   ScenarioEvaluation s;
   s.scenario = "toy";
-  s.policies.push_back({"a", result({episode(true, 1, 0.1, 1, 10), episode(false, 2, 0.2, 2, 20)}), 0.0});
-  s.policies.push_back({"b", result({episode(false, 1, 0.1, 1, 10), episode(true, 2, 0.2, 2, 20)}), 0.0});
+  s.policies.push_back(named("a", result({episode(true, 1, 0.1, 1, 10), episode(false, 2, 0.2, 2, 20)})));
+  s.policies.push_back(named("b", result({episode(false, 1, 0.1, 1, 10), episode(true, 2, 0.2, 2, 20)})));
   const std::vector<ScenarioEvaluation> all = {s};
   const std::vector<ReportRow> rows = build_report(all);
   EXPECT_EQ(rows[0].common_episodes, 0);
@@ -103,7 +114,7 @@ TEST(EvaluationReportTest, NearMissesCountAgentsParkedNextToTheirGoal) {
   ScenarioEvaluation s;
   s.scenario = "toy";
   s.num_agents = 1;
-  s.policies.push_back({"p", result({parked, lost, solved}), 0.0});
+  s.policies.push_back(named("p", result({parked, lost, solved})));
   const std::vector<ScenarioEvaluation> all = {s};
   const std::vector<ReportRow> rows = build_report(all);
   EXPECT_DOUBLE_EQ(rows[0].not_arrived, 2.0 / 3.0);
@@ -113,6 +124,39 @@ TEST(EvaluationReportTest, NearMissesCountAgentsParkedNextToTheirGoal) {
   const std::string episodes = format_episodes_csv(all);
   EXPECT_NE(episodes.find(",near_misses\n"), std::string::npos);
   EXPECT_NE(episodes.find(",0,0,0,1\n"), std::string::npos) << episodes;
+}
+
+// Every row names the file that made it and its SHA-256: CSV (quoted when the
+// path holds a comma), JSON, Markdown (12-digit prefix) and the screen table.
+TEST(EvaluationReportTest, RowsNameThePolicyFileAndItsHash) {
+  const std::string sha(64, 'c');
+  ScenarioEvaluation s;
+  s.scenario = "toy";
+  s.num_agents = 1;
+  s.policies.push_back(named("apf", result({episode(true, 1, 0.1, 1, 10)})));
+  s.policies.push_back(
+      named("mact_s1", result({episode(true, 1, 0.1, 1, 10)}), "runs/a,b/policy.bin", sha));
+  const std::vector<ScenarioEvaluation> all = {s};
+  const std::vector<ReportRow> rows = build_report(all);
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(rows[1].policy_file, "runs/a,b/policy.bin");
+  EXPECT_EQ(rows[1].policy_sha256, sha);
+  const std::string csv = format_csv(rows);
+  EXPECT_NE(csv.find(",near_misses,policy_file,policy_sha256\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // apf: no file, no hash
+  EXPECT_NE(csv.find(",\"runs/a,b/policy.bin\"," + sha + "\n"), std::string::npos) << csv;
+  const std::string json = format_json(rows);
+  EXPECT_NE(json.find("\"policy_file\": null, \"policy_sha256\": null}"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"policy_file\": \"runs/a,b/policy.bin\", \"policy_sha256\": \"" + sha + "\"}"),
+            std::string::npos)
+      << json;
+  const std::string markdown = format_markdown(rows);
+  EXPECT_NE(markdown.find("| runs/a,b/policy.bin (sha256 cccccccccccc) |\n"), std::string::npos)
+      << markdown;
+  EXPECT_NE(markdown.find("(0.00) | - |\n"), std::string::npos) << markdown;
+  EXPECT_NE(format_table(rows).find("policy mact_s1: runs/a,b/policy.bin sha256 " + sha + "\n"),
+            std::string::npos)
+      << format_table(rows);
 }
 
 TEST(MethodTableTest, MethodIsThePolicyNameWithoutItsSeedSuffix) {
@@ -152,7 +196,7 @@ ReportRow row(const std::string& scenario, const std::string& policy, int agents
 // common solved episode (NaN time and distance).
 TEST(MethodTableTest, TableOneGroupsSeedsWithMeanAndSpread) {
   const double nan = std::nan("");
-  const std::vector<ReportRow> rows = {
+  std::vector<ReportRow> rows = {
       row("scenario_5", "apf", 5, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 14, 0.212, 136.6),
       row("scenario_5", "mact_s1", 5, 0.9, 0.02, 0.015, 0.005, 3.0, 0.1, 0.05, 14, 0.100, 80.0),
       row("scenario_5", "sac_s2", 5, 1.0, 0.0125, 0.01, 0.0025, 2.0, 0.0, 0.0, 14, 0.140, 70.0),
@@ -162,6 +206,8 @@ TEST(MethodTableTest, TableOneGroupsSeedsWithMeanAndSpread) {
       row("scenario_10", "mact_s1", 10, 0.5, 0.1, 0.07, 0.03, 20.0, 1.5, 0.25, 0, nan, nan),
       row("scenario_10", "mact_s2", 10, 0.7, 0.05, 0.03, 0.02, 12.0, 0.5, 0.25, 0, nan, nan),
   };
+  const std::pair<std::size_t, char> hashed[] = {{1, 'a'}, {2, 'b'}, {3, '1'}, {4, '2'}, {6, '3'}, {7, '4'}};
+  for (const auto& [index, digit] : hashed) rows[index].policy_sha256 = std::string(64, digit);
   const std::vector<MethodRow> methods = build_method_table(rows);
   ASSERT_EQ(methods.size(), 5U);
   const MethodRow& mact = methods[1];
@@ -179,15 +225,17 @@ TEST(MethodTableTest, TableOneGroupsSeedsWithMeanAndSpread) {
   const std::string expected =
       "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | "
       "collisions / episode | not arrived / episode (within 5 cm) | extra distance (m) | extra steps "
-      "| common episodes |\n"
-      "|---|---|---|---|---|---|---|---|---|---|---|\n"
-      "| 5 | apf | 1 | 100% | 0.00% | 0.00% / 0.00% | 0.0 | 0.00 (0.00) | 0.212 | 136.6 | 14 |\n"
+      "| common episodes | policy files (sha256) |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
+      "| 5 | apf | 1 | 100% | 0.00% | 0.00% / 0.00% | 0.0 | 0.00 (0.00) | 0.212 | 136.6 | 14 | - |\n"
       "| 5 | mact | 3 | 90% (80%..100%) | 3.00% (1.00%..6.00%) | 2.00% / 1.00% | 3.0 (1.0..5.0) | "
-      "0.10 (0.05) | 0.130 (0.100..0.160) | 90.0 | 14 |\n"
-      "| 5 | sac | 1 | 100% | 1.25% | 1.00% / 0.25% | 2.0 | 0.00 (0.00) | 0.140 | 70.0 | 14 |\n"
-      "| 10 | orca | 1 | 95% | 0.00% | 0.00% / 0.00% | 0.0 | 0.05 (0.00) | n/a | n/a | 0 |\n"
+      "0.10 (0.05) | 0.130 (0.100..0.160) | 90.0 | 14 | mact_s1 aaaaaaaaaaaa, mact_s2 111111111111, "
+      "mact_s3 222222222222 |\n"
+      "| 5 | sac | 1 | 100% | 1.25% | 1.00% / 0.25% | 2.0 | 0.00 (0.00) | 0.140 | 70.0 | 14 | "
+      "sac_s2 bbbbbbbbbbbb |\n"
+      "| 10 | orca | 1 | 95% | 0.00% | 0.00% / 0.00% | 0.0 | 0.05 (0.00) | n/a | n/a | 0 | - |\n"
       "| 10 | mact | 2 | 60% (50%..70%) | 7.50% (5.00%..10.00%) | 5.00% / 2.50% | 16.0 (12.0..20.0) | "
-      "1.00 (0.25) | n/a | n/a | 0 |\n";
+      "1.00 (0.25) | n/a | n/a | 0 | mact_s1 333333333333, mact_s2 444444444444 |\n";
   EXPECT_EQ(table, expected);
 }
 
