@@ -227,7 +227,9 @@ void GatewayService::run() {
     }
   };
 
+  // True when a stop was newly set: the caller stops the robots at once.
   auto take_estops = [&] {
+    bool newly_set = false;
     while (estop_reader.take(estop_msg)) {
       const bool was = core.estop().active();
       core.on_estop(estop_msg.source(), estop_msg.active());
@@ -238,7 +240,9 @@ void GatewayService::run() {
                      core.estop().active() ? " (still stopped by others)" : "");
       }
       if (was && !core.estop().active()) spdlog::info("gateway: no e-stop active: robots may move");
+      newly_set = newly_set || (!was && core.estop().active());
     }
+    return newly_set;
   };
 
   // Returns the receive time of the newest pose taken (nullopt: none).
@@ -279,7 +283,11 @@ void GatewayService::run() {
   while (!stop_.load()) {
     const double wait = std::clamp(next_step + timer_grace - now_s(), 0.0, 0.05);
     waitset.wait(active, eprosima::fastrtps::Duration_t(wait));
-    take_estops();
+    if (take_estops()) {
+      // Not at the next step: now (an extra step, numbered as any other).
+      send(core.step(now_s()), false);
+      ++counters_.steps;
+    }
     const std::optional<double> pose_received = take_poses();
     const double t = now_s();
     if (t < next_step || (!pose_received && t < next_step + timer_grace)) continue;

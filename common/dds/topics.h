@@ -37,6 +37,8 @@ inline constexpr QosProfiles kStatsQos{"mact_stats_writer", "mact_stats_reader"}
 inline constexpr QosProfiles kMocapQos{"mact_mocap_writer", "mact_mocap_reader"};
 inline constexpr QosProfiles kWheelCmdQos{"mact_wheel_cmd_writer", "mact_wheel_cmd_reader"};
 inline constexpr QosProfiles kEStopQos{"mact_estop_writer", "mact_estop_reader"};
+/// A reader of every mact/wheel_cmd sample (keep-last 64 per robot), for recorders and tests.
+inline constexpr std::string_view kWheelCmdRecorderQos = "mact_wheel_cmd_recorder";
 /// ROS 2 topics (rt/...) use the same pairs: a best-effort reader (mocap)
 /// matches ROS 2 writers of either reliability; a reliable keep-last 1 writer
 /// (wheel_cmd) matches ROS 2's default subscriptions.

@@ -252,6 +252,20 @@
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
     </data_reader>
 
+    <!-- mact/wheel_cmd for recorders and tests: every command of every robot (keep-last 64 per
+         robot), where the gateway's own reader profile keeps only the newest. -->
+    <data_reader profile_name="mact_wheel_cmd_recorder">
+      <topic>
+        <historyQos><kind>KEEP_LAST</kind><depth>64</depth></historyQos>
+        <resourceLimitsQos><max_samples>4096</max_samples><max_instances>64</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>64</allocated_samples></resourceLimitsQos>
+      </topic>
+      <qos>
+        <durability><kind>VOLATILE</kind></durability>
+        <reliability><kind>RELIABLE</kind></reliability>
+      </qos>
+      <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>
+    </data_reader>
+
     <!-- mact/estop: reliable, transient-local, keep-last 1 per source (EStop.source is the key:
          each source's newest state wins), so a gateway that starts late still sees an active stop. -->
     <data_writer profile_name="mact_estop_writer">

@@ -25,3 +25,16 @@ mact_add_test(NAME policy_files_test SOURCES policy_files_test.cpp
 target_compile_definitions(policy_files_test PRIVATE MACT_EVALUATE="$<TARGET_FILE:mact_evaluate>"
   MACT_TRAIN="$<TARGET_FILE:mact_train>")
 add_dependencies(policy_files_test mact_evaluate mact_train)
+
+# The gateway in closed loop with the lab emulator (issue 13's must-shows):
+# real processes, loopback TCP, DDS in a private network namespace.
+add_executable(gateway_test gateway_test.cpp)
+target_link_libraries(gateway_test PRIVATE mact::dds_messages mact::sim mact::nn mact::idl mact::process
+  GTest::gtest GTest::gtest_main mact_warnings)
+target_include_directories(gateway_test PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(gateway_test PRIVATE MACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(gateway_test mact_gateway_process mact_lab_emulator mact_promote mact_watchdog)
+add_test(NAME gateway_test
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/common/dds/run_isolated.sh $<TARGET_FILE:gateway_test>)
+set_tests_properties(gateway_test PROPERTIES LABELS integration TIMEOUT 600 SKIP_RETURN_CODE 77
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
