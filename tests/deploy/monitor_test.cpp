@@ -2,9 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "tests/common/process/process_test_util.h"
 
 namespace mact::launch {
 namespace {
@@ -47,7 +48,8 @@ TEST(MonitorStateTest, SuccessOfTheLastEpisodesAndTheCurve) {
   ASSERT_TRUE(state.recent_success(50));
   EXPECT_DOUBLE_EQ(*state.recent_success(50), 20.0 / 50.0);
   EXPECT_DOUBLE_EQ(*state.recent_success(10), 1.0);
-  const std::string path = (std::filesystem::temp_directory_path() / "mact_monitor_test_curve.csv").string();
+  const process::testing::ScratchDir dir("mact_monitor_test");  // unique per run
+  const std::string path = dir.file("curve.csv");
   state.write_curve_csv(path, 20);
   std::ifstream in(path);
   std::string header, row;
@@ -66,7 +68,6 @@ TEST(MonitorStateTest, SuccessOfTheLastEpisodesAndTheCurve) {
   std::getline(in_few, row);
   EXPECT_EQ(row, "500,0.8,2,5");
   EXPECT_FALSE(std::getline(in_few, row));
-  std::filesystem::remove(path);
 }
 
 TEST(MonitorStateTest, LearnerLineShowsBetaAgeAndWaiting) {

@@ -10,6 +10,7 @@
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena.h"
 #include "learner/ppo_trainer.h"
+#include "tests/common/process/process_test_util.h"
 
 namespace mact::learner {
 namespace {
@@ -25,7 +26,8 @@ TEST(PpoLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
   config.eval_every = 10'000;
   config.eval_episodes = 20;
   config.progress_seconds = 30;
-  config.output_dir = testing::TempDir() + "/mact_ppo_learns";
+  const process::testing::ScratchDir dir("mact_ppo_learns_test");  // unique per run
+  config.output_dir = dir.file("run");
   PpoTrainer trainer(config);
   CurvePoint last;
   int points = 0;

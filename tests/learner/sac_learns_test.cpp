@@ -1,7 +1,6 @@
 // SAC with parameter sharing learns the 2-agent arena task (no obstacles)
 // inside the test suite: the in-process trainer end to end, evaluated on the
 // fixed evaluation seeds with the deterministic policy.
-#include <cstdio>
 #include <fstream>
 #include <string>
 
@@ -11,6 +10,7 @@
 #include "common/util/config_error.h"
 #include "common/policy/learned_policy.h"
 #include "learner/local_trainer.h"
+#include "tests/common/process/process_test_util.h"
 
 namespace mact::learner {
 namespace {
@@ -36,7 +36,8 @@ TrainerConfig two_agent_config(Algorithm algorithm, const std::string& out) {
 }
 
 TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
-  TrainerConfig config = two_agent_config(Algorithm::kSac, testing::TempDir() + "/mact_sac_learns");
+  const process::testing::ScratchDir dir("mact_sac_learns_test");  // unique per run
+  TrainerConfig config = two_agent_config(Algorithm::kSac, dir.file("run"));
   LocalTrainer trainer(config);
   CurvePoint last;
   trainer.run([&](const CurvePoint& p) { last = p; });
@@ -89,7 +90,8 @@ TEST(TrainerConfigFile, MixupRewardGapIsOptionalAndChecked) {
   EXPECT_EQ(*gap.mixup.max_reward_gap, 0.5f);
   EXPECT_EQ(gap.mixup.reward_gap_limit(), 0.5f);
 
-  const std::string path = testing::TempDir() + "/mact_negative_gap.yaml";
+  const process::testing::ScratchDir dir("mact_trainer_config_test");
+  const std::string path = dir.file("negative_gap.yaml");
   std::ofstream(path) << "scenario: deploy/configs/scenario_5.yaml\nmixup:\n  max_reward_gap: -1\n";
   try {
     load_trainer_config(path);
@@ -97,7 +99,6 @@ TEST(TrainerConfigFile, MixupRewardGapIsOptionalAndChecked) {
   } catch (const common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("mixup.max_reward_gap"), std::string::npos) << e.what();
   }
-  std::remove(path.c_str());
 }
 
 }  // namespace
