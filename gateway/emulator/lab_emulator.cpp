@@ -355,7 +355,7 @@ std::vector<RobotStatus> LabCore::status() const {
     r.steps_before_arrival = m.steps_before_arrival;
     r.danger_steps = m.danger_steps;
     r.collisions = m.collisions;
-    r.min_clearance = std::isfinite(min_clearance_[i]) ? min_clearance_[i] : 0.0;
+    r.min_clearance = min_clearance_[i];
     r.commands = commands_[i];
     r.connected = servers_[i].connected();
   }

@@ -141,7 +141,8 @@ struct RobotStatus {
   int danger_steps = 0;
   int collisions = 0;
   /// Smallest gap seen (over the whole run) between this robot's body and
-  /// another robot's body or a cylinder's surface, metres (walls not counted).
+  /// another robot's body or a cylinder's surface, metres (walls not counted;
+  /// infinity, "inf" in the CSV, for a lone robot in an arena without cylinders).
   double min_clearance = 0.0;
   /// Commands received (TCP packets, wheel_cmd and cmd_vel samples).
   std::uint64_t commands = 0;

@@ -344,6 +344,14 @@ TEST(LabCoreTest, HeadOnRobotsCountDangerAndClearanceReachesZero) {
   EXPECT_NE(core.summary().find("0 of 2 robots arrived (NOT all arrived)"), std::string::npos) << core.summary();
 }
 
+TEST(LabCoreTest, ALoneRobotWithoutCylindersHasNoClearance) {
+  LabCore core(open_arena(1));
+  core.step(0);
+  const std::vector<RobotStatus> rows = core.status();
+  EXPECT_TRUE(std::isinf(rows[0].min_clearance));
+  EXPECT_NE(metrics_csv(rows).find(",inf,0,0\n"), std::string::npos) << metrics_csv(rows);
+}
+
 TEST(LabCoreTest, MocapFramesAtTheRateAfterTheLatency) {
   LabEmulatorConfig config = three_robots();
   config.mocap.drop = 0.0;
