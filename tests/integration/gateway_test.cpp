@@ -223,6 +223,30 @@ class GatewayTest : public ::testing::Test {
 TEST_F(GatewayTest, FiveRobotsReachEveryGoalWithoutDanger) { closed_loop(80, 5); }
 TEST_F(GatewayTest, EightRobotsReachEveryGoalWithoutDanger) { closed_loop(81, 8); }
 
+// ROS 2 as the lab's drivers speak it: poses from vrpn_mocap-style
+// rt/vrpn_mocap/<body>/pose (PoseStamped), commands out as rt/<body>/cmd_vel
+// (Twist) only (no Wi-Fi, no mact/wheel_cmd): the robots still get home.
+TEST_F(GatewayTest, Ros2PosesInAndCmdVelOut) {
+  constexpr std::uint32_t kDomain = 89;
+  emulator(kDomain, 5, {"--mocap-output", "ros2"});
+  const std::string config = dir_.file("gateway_ros2.yaml");
+  std::ofstream(config) << "robots_file: " << robots_file() << "\n"
+                        << "policy: {spec: \"" << kMact << "\"}\n"
+                        << "mocap: {input: ros2, ros2_prefix: vrpn_mocap}\n"
+                        << "outputs: {wheel_cmd: false, cmd_vel: true, tcp: false}\n";
+  start("gateway", {kBin + "/gateway/mact_gateway", "-c", config, "--domain", std::to_string(kDomain)});
+  EXPECT_TRUE(all_robots([](const RobotRow& r) { return r.arrived; }, seconds(90)))
+      << metrics_text() << "\ngateway log:\n" << log("gateway");
+  for (const RobotRow& r : metrics()) {
+    EXPECT_EQ(r.danger_steps, 0) << "robot " << r.id;
+    EXPECT_GT(r.commands, 100) << "robot " << r.id << " was driven over cmd_vel";
+  }
+  ASSERT_TRUE(child("gateway").signal(SIGTERM));
+  ASSERT_TRUE(child("gateway").wait_for_exit(seconds(10)));
+  EXPECT_TRUE(all_robots([](const RobotRow& r) { return r.left == 0.0 && r.right == 0.0; }, seconds(5)))
+      << metrics_text();
+}
+
 // Must-show: when one robot's poses stop, its commanded speed is zero within
 // 200 ms while the others keep moving.
 TEST_F(GatewayTest, LostPosesStopThatRobotOnly) {
