@@ -41,7 +41,8 @@ using common::TransitionBatch;
 /// Definition of an EnergyModel; validate() throws common::ConfigError naming
 /// the field.
 struct EnergyModelConfig {
-  /// ReLU hidden layer widths; empty gives a linear model. Reference: 256 x 256.
+  /// ReLU hidden layer widths; empty gives a linear model. Reference: 256 x 256;
+  /// the shipped trainer configs set 128 x 128 (energy_model.hidden_sizes).
   std::vector<int> hidden_sizes{256, 256};
   float learning_rate = 3e-4f;  ///< Adam step size, > 0 (reference: critic lr)
   int batch_size = 256;         ///< real transitions per training step, > 0

@@ -36,7 +36,8 @@ struct PpoTrainerConfig {
   /// Run seed: network init, action noise, minibatch order, training episodes.
   std::uint64_t seed = 1;
   /// Budget of env steps (one step of one arena), > 0. The last rollout is
-  /// shortened so that training stops exactly at the budget.
+  /// shortened so that training stops exactly at the budget. The shipped
+  /// deploy/configs/train_ppo_*.yaml set 300k, as the SAC/MACT configs do.
   std::int64_t env_steps = 1'000'000;
   /// Arenas stepped together; their agents share one batched inference, >= 1.
   int num_arenas = 4;

@@ -36,6 +36,8 @@ namespace mact::learner {
 /// SAC hyper-parameters. Defaults are the paper's / SB3's.
 struct SacConfig {
   /// Hidden layer widths of the actor and of each critic; each in [1, 4096].
+  /// The reference's 256 x 256; the shipped trainer configs (deploy/configs/
+  /// train_*.yaml) set 128 x 128, measured ~3x faster per update.
   std::vector<int> hidden_sizes{256, 256};
   float actor_learning_rate = 3e-4f;   ///< Adam step size, > 0
   float critic_learning_rate = 3e-4f;  ///< Adam step size, > 0

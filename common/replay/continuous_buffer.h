@@ -34,9 +34,9 @@
 ///
 /// Hot storage per record (bytes_per_slot): obs 4*obs_dim, action 4*act_dim,
 /// reward 4, next link 4, pair-index position 4, pair-index entry 4, flags 1,
-/// i.e. 4*(obs_dim + act_dim) + 17 bytes; 241 bytes at obs_dim 54, act_dim 2
-/// (a buffer storing obs and next_obs separately needs 4*(2*obs_dim + act_dim
-/// + 2) = 448). Cold metadata (per-sequence state, counters) lives apart.
+/// i.e. 4*(obs_dim + act_dim) + 17 bytes; 245 bytes at the shipped obs_dim 55,
+/// act_dim 2 (a buffer storing obs and next_obs separately needs 4*(2*obs_dim +
+/// act_dim + 2) = 456). Cold metadata (per-sequence state, counters) lives apart.
 ///
 /// Checkpoints: write() / read() save and restore the whole state, so that a
 /// restored buffer samples and continues its sequences exactly as the original

@@ -1,6 +1,6 @@
 // Continuous-transition buffer: sampling and ingest throughput at the MACT
-// shapes (obs_dim 54, act_dim 2), batch 256. The buffer is filled the way the
-// DDS transitions topic feeds it: 10 agents, 200-step episodes, 50-step chunks.
+// shapes (the shipped obs_dim 55, act_dim 2), batch 256. The buffer is filled
+// the way the DDS transitions topic feeds it: 10 agents, 200-step episodes, 50-step chunks.
 // Reports samples/s (items_per_second) and bytes per stored transition, and
 // the checkpoint round trip (BM_WriteRead, bytes/s). See
 // docs/BENCHMARKS.md ("Buffer").
@@ -14,11 +14,14 @@
 #include "common/nn/serialization.h"
 #include "common/replay/continuous_buffer.h"
 #include "common/replay/mixup.h"
+#include "common/sim/observation.h"
+#include "common/sim/scenario_config.h"
 
 namespace mact::learner {
 namespace {
 
-constexpr int kObsDim = 54;
+// The shipped observation size (55: the default scenario's ObservationSpec).
+const int kObsDim = common::make_observation_spec(common::ScenarioConfig{}).dim();
 constexpr int kActDim = 2;
 constexpr int kBatch = 256;
 constexpr int kAgents = 10;

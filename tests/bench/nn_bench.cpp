@@ -7,10 +7,15 @@
 #include "common/nn/gaussian_policy.h"
 #include "common/nn/matrix.h"
 #include "common/nn/mlp.h"
+#include "common/sim/observation.h"
+#include "common/sim/scenario_config.h"
 #include "common/util/rng.h"
 
 namespace mact::common {
 namespace {
+
+// The shipped observation size (55: the default scenario's ObservationSpec).
+const int kObsDim = make_observation_spec(ScenarioConfig{}).dim();
 
 // C (m x n) = A (m x k) * B (k x n), all row-major float, as Mlp::forward does.
 void BM_Gemm(benchmark::State& state) {
@@ -29,18 +34,18 @@ void BM_Gemm(benchmark::State& state) {
 }
 BENCHMARK(BM_Gemm)
     ->Args({256, 256, 256})  // hidden layer forward / dX / dW at batch 256
-    ->Args({256, 54, 256})   // first actor layer forward (obs_dim 54)
-    ->Args({54, 256, 256})   // first actor layer dW = X^T dZ
+    ->Args({256, kObsDim, 256})  // first actor layer forward
+    ->Args({kObsDim, 256, 256})  // first actor layer dW = X^T dZ
     ->Args({256, 64, 64})
     ->Args({256, 128, 128});
 
-// Deterministic actions for one arena of 10 agents (obs_dim 54, act_dim 2),
+// Deterministic actions for one arena of 10 agents (kObsDim, act_dim 2),
 // hidden width = range(0) x 2 layers. items/s = agent-actions/s.
 void BM_ActorInference10Agents(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   Rng rng(1);
-  const GaussianPolicy policy(54, 2, {width, width}, 0, rng);
-  const RowMatrix obs = RowMatrix::Random(10, 54);
+  const GaussianPolicy policy(kObsDim, 2, {width, width}, 0, rng);
+  const RowMatrix obs = RowMatrix::Random(10, kObsDim);
   RowMatrix actions;
   PolicyWorkspace ws;
   for (auto _ : state) {
@@ -55,8 +60,8 @@ BENCHMARK(BM_ActorInference10Agents)->Arg(64)->Arg(128)->Arg(256);
 void BM_ActorInferenceBatch1(benchmark::State& state) {
   const int width = static_cast<int>(state.range(0));
   Rng rng(1);
-  const GaussianPolicy policy(54, 2, {width, width}, 0, rng);
-  const RowMatrix obs = RowMatrix::Random(1, 54);
+  const GaussianPolicy policy(kObsDim, 2, {width, width}, 0, rng);
+  const RowMatrix obs = RowMatrix::Random(1, kObsDim);
   RowMatrix actions;
   PolicyWorkspace ws;
   for (auto _ : state) {

@@ -1,4 +1,5 @@
-// SAC update throughput (batch 256, obs_dim 54, act_dim 2, single thread)
+// SAC update throughput (batch 256, the shipped obs_dim 55, act_dim 2, one
+// thread)
 // against the rate implied by this machine's measured GEMM rate:
 //   implied updates/s = GEMM FLOP/s (Eigen, 256x256x256 float, measured here)
 //                       / Sac::gemm_flops_per_update(...)
@@ -13,12 +14,15 @@
 #include <random>
 
 #include "common/nn/matrix.h"
+#include "common/sim/observation.h"
+#include "common/sim/scenario_config.h"
 #include "learner/sac.h"
 
 namespace mact::learner {
 namespace {
 
-constexpr int kObsDim = 54;
+// The shipped observation size (55: the default scenario's ObservationSpec).
+const int kObsDim = common::make_observation_spec(common::ScenarioConfig{}).dim();
 constexpr int kActDim = 2;
 constexpr int kBatch = 256;
 
@@ -97,7 +101,8 @@ int main(int argc, char** argv) {
   std::printf("measured GEMM rate (Eigen, float, 256x256x256, 1 thread, per CPU second): %.1f GFLOP/s\n",
               mact::learner::g_gemm_flops_per_second * 1e-9);
   for (const int width : {64, 128, 256}) {
-    const double flops = Sac::gemm_flops_per_update(54, 2, {width, width}, 256);
+    const double flops = Sac::gemm_flops_per_update(mact::learner::kObsDim, mact::learner::kActDim,
+                                                     {width, width}, mact::learner::kBatch);
     std::printf("%3dx%-3d: %.1f MFLOP per update (batch 256) -> implied %.1f updates/s\n", width,
                 width, flops * 1e-6, mact::learner::g_gemm_flops_per_second / flops);
   }
