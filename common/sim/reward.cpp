@@ -51,7 +51,7 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
   }
   const double obstacle_margin = config.reward.proximity_obstacles ? margin : 0.0;
   for (const Obstacle& o : config.arena.obstacles) {
-    visit(o.x - position.x, o.y - position.y, config.danger.obstacle_distance, obstacle_margin,
+    visit(o.x - position.x, o.y - position.y, config.danger.obstacle_danger_distance(o.radius), obstacle_margin,
           collisions.obstacles);
   }
   const double touch = config.agents.radius + config.danger.wall_contact_margin;

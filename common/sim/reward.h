@@ -16,7 +16,7 @@ struct RewardInput {
   /// Distance to the goal after the step, metres.
   double goal_distance = 0.0;
   /// Collisions after the step: each other agent within danger.agent_distance,
-  /// each obstacle within danger.obstacle_distance, each wall touched counts 1.
+  /// each obstacle within its danger.obstacle_danger_distance(radius), each wall touched counts 1.
   int collisions = 0;
   /// proximity_load() after the step (0 unless reward.c_proximity is set).
   double proximity = 0.0;
@@ -31,7 +31,7 @@ double compute_reward(const RewardConfig& reward, double arrival_radius, const R
 /// Collisions of one agent by what it is in danger with.
 struct CollisionCounts {
   int agents = 0;     ///< other agents within danger.agent_distance
-  int obstacles = 0;  ///< cylinders within danger.obstacle_distance
+  int obstacles = 0;  ///< cylinders within danger.obstacle_danger_distance(their radius)
   int walls = 0;      ///< walls touched
   /// proximity_load() of the same positions (computed in the same pass over
   /// neighbours and cylinders); 0 when reward.proximity_margin is 0.

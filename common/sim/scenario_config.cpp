@@ -73,6 +73,8 @@ void ScenarioConfig::validate() const {
   // Danger.
   require_positive("danger", "agent_distance", danger.agent_distance);
   require_positive("danger", "obstacle_distance", danger.obstacle_distance);
+  require(danger.obstacle_distance > DangerConfig::kReferenceObstacleRadius, "danger", "obstacle_distance",
+          danger.obstacle_distance, "> 0.10 m (the centre distance to a 0.10 m cylinder: outside it)");
   require_non_negative("danger", "wall_contact_margin", danger.wall_contact_margin);
   // Reward.
   require_in_range("reward", "w_goal", reward.w_goal, 0.0, 1e6);
@@ -126,10 +128,10 @@ void ScenarioConfig::validate() const {
     const Obstacle& o = arena.obstacles[k];
     const double centre_distance = std::hypot(o.x, o.y);
     const double gap = std::abs(centre_distance - starts.circle_radius);
-    // Obstacle danger is a centre distance, so it already includes the radius
-    // for the default numbers; for larger cylinders the body must fit too.
+    // Obstacle danger is a centre distance that includes the radius; the
+    // body must fit too.
     const double needed =
-        std::max(danger.obstacle_distance, o.radius + agents.radius) + radius_jitter;
+        std::max(danger.obstacle_danger_distance(o.radius), o.radius + agents.radius) + radius_jitter;
     require(gap > needed, "arena.obstacles[" + std::to_string(k) + "]", "radius", o.radius,
             "such that the cylinder is clear of the start/goal circle (centre " +
                 std::to_string(centre_distance) + " m from the origin, gap " +

@@ -89,9 +89,17 @@ struct EpisodeConfig {
 struct DangerConfig {
   /// Danger when the centre distance to another agent is below this, metres.
   double agent_distance = 0.08;
-  /// Danger when the centre distance to an obstacle centre is below this,
-  /// metres (R_agent + R_col = 0.04 + 0.11).
+  /// Danger when the centre distance to a cylinder of kReferenceObstacleRadius
+  /// (0.10 m) is below this, metres (R_agent + R_col = 0.04 + 0.11: the
+  /// cylinder's radius + the robot's + 0.01 m). A cylinder of another radius r
+  /// keeps the same clearance: obstacle_danger_distance(r).
   double obstacle_distance = 0.15;
+  static constexpr double kReferenceObstacleRadius = 0.10;
+  /// The danger distance (to the centre) of a cylinder of radius r, metres:
+  /// obstacle_distance + (r - 0.10), exactly obstacle_distance at r = 0.10.
+  double obstacle_danger_distance(double radius) const {
+    return obstacle_distance + (radius - kReferenceObstacleRadius);
+  }
   /// "Touching a wall": the gap between the body and a wall is at most this,
   /// metres (Box2D keeps resting contacts a fraction of a millimetre apart).
   double wall_contact_margin = 0.002;

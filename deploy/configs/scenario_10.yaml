@@ -35,7 +35,8 @@ episode:
 
 danger:
   agent_distance: 0.08      # m; centre distance to another agent
-  obstacle_distance: 0.15   # m; centre distance to an obstacle centre (0.04 + 0.11)
+  obstacle_distance: 0.15   # m; centre distance to a 0.10 m cylinder's centre (0.10 + 0.04 + 0.01);
+                            # a cylinder of radius r: 0.15 + (r - 0.10), the same clearance
   wall_contact_margin: 0.002  # m; gap to a wall counted as touching
 
 reward:                     # r = w_goal*(d_prev - d) + r_arrival + c_collision * collisions

@@ -51,6 +51,24 @@ TEST(RewardTest, CollisionCountCoversAgentsObstaclesAndWalls) {
   EXPECT_EQ(count_collisions(c, near_wall, 0), 0);
 }
 
+TEST(RewardTest, ObstacleDangerDistanceFollowsEachCylindersRadius) {
+  ScenarioConfig c;
+  // A 0.20 m cylinder at (0, 0) and a 0.05 m one at (0.6, 0): the same 0.05 m
+  // of clearance beyond the cylinder's surface and the robot's (0.04 + 0.01).
+  c.arena.obstacles = {{0.0, 0.0, 0.20}, {0.6, 0.0, 0.05}};
+  EXPECT_DOUBLE_EQ(c.danger.obstacle_danger_distance(0.10), 0.15) << "exactly the paper's 0.15 m";
+  EXPECT_NEAR(c.danger.obstacle_danger_distance(0.20), 0.25, 1e-12);
+  EXPECT_NEAR(c.danger.obstacle_danger_distance(0.05), 0.10, 1e-12);
+  const std::vector<Vec2> near_large = {{0.24, 0.0}};   // 0.24 < 0.25: danger (0.15 would miss it)
+  const std::vector<Vec2> clear_large = {{0.26, 0.0}};
+  const std::vector<Vec2> near_small = {{0.6, 0.095}};  // 0.095 < 0.10: danger
+  const std::vector<Vec2> clear_small = {{0.6, 0.12}};  // 0.12 < 0.15 but clear of the small one
+  EXPECT_EQ(count_collisions_by_kind(c, near_large, 0).obstacles, 1);
+  EXPECT_EQ(count_collisions_by_kind(c, clear_large, 0).obstacles, 0);
+  EXPECT_EQ(count_collisions_by_kind(c, near_small, 0).obstacles, 1);
+  EXPECT_EQ(count_collisions_by_kind(c, clear_small, 0).obstacles, 0);
+}
+
 TEST(RewardTest, ProximityCostRampsOverTheBandOutsideTheDangerDistances) {
   ScenarioConfig c;
   c.arena.obstacles = {{0.0, 0.0, 0.1}};
