@@ -1,11 +1,14 @@
 #include "common/util/yaml_fields.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 namespace mact::common {
 
-YAML::Node load_yaml_file(const std::string& path) {
+namespace {
+
+YAML::Node parse_yaml_file(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw ConfigError(path + ": cannot open file");
   try {
@@ -13,6 +16,49 @@ YAML::Node load_yaml_file(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": YAML parse error: " + e.what());
   }
+}
+
+// Overlays `overlay` onto `target` (a mapping): mappings merge key by key,
+// anything else (scalars, lists, null) replaces.
+void merge_into(YAML::Node target, const YAML::Node& overlay) {
+  for (const auto& entry : overlay) {
+    const std::string key = entry.first.as<std::string>();
+    const YAML::Node& value = entry.second;
+    const YAML::Node& existing = static_cast<const YAML::Node&>(target)[key];
+    if (value.IsMap() && existing && existing.IsMap()) {
+      merge_into(target[key], value);
+    } else {
+      target[key] = YAML::Clone(value);
+    }
+  }
+}
+
+YAML::Node load_with_base(const std::string& path, std::vector<std::string>& chain) {
+  if (std::find(chain.begin(), chain.end(), path) != chain.end() || chain.size() >= 16) {
+    std::string cycle;
+    for (const std::string& p : chain) cycle += p + " -> ";
+    throw ConfigError(path + ": base chain loops or is deeper than 16: " + cycle + path);
+  }
+  chain.push_back(path);
+  YAML::Node node = parse_yaml_file(path);
+  if (!node.IsMap() || !node["base"]) return node;
+  const YAML::Node base_key = node["base"];
+  if (!base_key.IsScalar() || base_key.as<std::string>().empty()) {
+    throw ConfigError(path + ".base: must be the path of a YAML file");
+  }
+  const std::string base_path = base_key.as<std::string>();
+  YAML::Node merged = YAML::Clone(load_with_base(base_path, chain));
+  if (!merged.IsMap()) throw ConfigError(path + ".base = '" + base_path + "': not a mapping of key: value");
+  node.remove("base");
+  merge_into(merged, node);
+  return merged;
+}
+
+}  // namespace
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::vector<std::string> chain;
+  return load_with_base(path, chain);
 }
 
 FieldReader::FieldReader(const YAML::Node& node, std::string context)

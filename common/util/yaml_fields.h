@@ -14,6 +14,13 @@
 namespace mact::common {
 
 /// Loads a YAML file; throws ConfigError naming the file on I/O or parse errors.
+///
+/// Overlays: a file whose top-level mapping has `base: other.yaml` (a path
+/// relative to the working directory, as every path in MACT's configs) is
+/// that file with this one's keys laid over it: mappings merge key by key,
+/// any other value (a number, a list, a string) replaces the base's. Bases
+/// may have bases (a loop is an error). The result is read as strictly as
+/// any config: an unknown key in an overlay is an error naming it.
 YAML::Node load_yaml_file(const std::string& path);
 
 /// Reads the fields of one YAML mapping. Missing keys keep the struct's

@@ -1,4 +1,4 @@
-mact_add_test(NAME util_config_test SOURCES util/config_test.cpp LIBS mact::util LABEL unit TIMEOUT 60)
+mact_add_test(NAME util_config_test SOURCES util/config_test.cpp LIBS mact::util mact::sim LABEL unit TIMEOUT 60)
 mact_add_test(NAME util_sha256_test SOURCES util/sha256_test.cpp LIBS mact::util LABEL unit TIMEOUT 60)
 add_subdirectory(sim)
 add_subdirectory(nn)

@@ -2,6 +2,11 @@
 
 #include "common/util/yaml_fields.h"
 
+#include <fstream>
+
+#include "common/sim/scenario_config.h"
+#include "tests/common/process/process_test_util.h"
+
 namespace mact::common {
 namespace {
 
@@ -60,4 +65,59 @@ TEST(RequireTest, NegativeRadiusIsRejectedWithFieldName) {
 }
 
 }  // namespace
+// Overlays: a config names a base file and holds only what it changes.
+class OverlayTest : public ::testing::Test {
+ protected:
+  std::string write(const std::string& name, const std::string& text) {
+    const std::string path = dir_.file(name);
+    std::ofstream(path) << text;
+    return path;
+  }
+  process::testing::ScratchDir dir_{"mact_overlay_test"};
+};
+
+TEST_F(OverlayTest, MappingsMergeOtherValuesReplace) {
+  const std::string base = write("base.yaml",
+                                 "seed: 1\nenv_steps: 600000\nsac: {hidden_sizes: [128, 128], gamma: 0.99}\n"
+                                 "list: [1, 2, 3]\n");
+  const std::string mid = write("mid.yaml", "base: " + base + "\nsac: {gamma: 0.95}\nlist: [9]\n");
+  const std::string top = write("top.yaml", "base: " + mid + "\nseed: 3\n");
+  const YAML::Node node = load_yaml_file(top);
+  EXPECT_FALSE(node["base"]) << "the base key is consumed";
+  EXPECT_EQ(node["seed"].as<int>(), 3);
+  EXPECT_EQ(node["env_steps"].as<int>(), 600000) << "kept from the base of the base";
+  EXPECT_DOUBLE_EQ(node["sac"]["gamma"].as<double>(), 0.95);
+  EXPECT_EQ(node["sac"]["hidden_sizes"].size(), 2u) << "a mapping merges key by key";
+  ASSERT_EQ(node["list"].size(), 1u) << "a list replaces";
+  EXPECT_EQ(node["list"][0].as<int>(), 9);
+  // The base file itself is untouched by the merge.
+  EXPECT_DOUBLE_EQ(load_yaml_file(base)["sac"]["gamma"].as<double>(), 0.99);
+}
+
+TEST_F(OverlayTest, UnknownKeyInAnOverlayIsStillAnErrorNamingIt) {
+  const std::string top =
+      write("bad.yaml", "base: deploy/configs/scenario_10.yaml\nagents: {num_agents: 5, radiuss: 1}\n");
+  try {
+    load_scenario_config(top);
+    FAIL() << "expected ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("radiuss"), std::string::npos) << e.what();
+  }
+  const std::string good = write("five.yaml", "base: deploy/configs/scenario_10.yaml\nagents: {num_agents: 5}\n");
+  const ScenarioConfig c = load_scenario_config(good);
+  EXPECT_EQ(c.agents.num_agents, 5);
+  EXPECT_DOUBLE_EQ(c.agents.v_max, 0.14) << "the rest from the base";
+  EXPECT_EQ(c.arena.obstacles.size(), 5u);
+}
+
+TEST_F(OverlayTest, LoopsAndBadBasesAreErrors) {
+  const std::string a = dir_.file("a.yaml");
+  const std::string b = write("b.yaml", "base: " + a + "\nx: 1\n");
+  write("a.yaml", "base: " + b + "\ny: 2\n");
+  EXPECT_THROW(load_yaml_file(a), ConfigError);
+  EXPECT_THROW(load_yaml_file(write("c.yaml", "base: [1, 2]\n")), ConfigError);
+  EXPECT_THROW(load_yaml_file(write("d.yaml", "base: " + dir_.file("missing.yaml") + "\n")), ConfigError);
+  EXPECT_THROW(load_yaml_file(write("e.yaml", "base: " + write("list.yaml", "[1, 2]\n") + "\n")), ConfigError);
+}
+
 }  // namespace mact::common
