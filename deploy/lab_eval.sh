@@ -59,7 +59,9 @@ for spec in "${policies[@]}"; do
       --max-seconds 33 > "$run/emulator.log" 2>&1 &
     emu_pid=$!
     for _ in $(seq 100); do [ -f "$run/robots.yaml" ] && break; sleep 0.1; done
-    "$BUILD_DIR/gateway/mact_gateway" --robots "$run/robots.yaml" --policy "$spec" --domain "$domain" \
+    # The gateway's defaults and these robots only (not deploy/configs/gateway.yaml's robots).
+    printf 'robots_file: %s\n' "$run/robots.yaml" > "$run/gateway.yaml"
+    "$BUILD_DIR/gateway/mact_gateway" -c "$run/gateway.yaml" --policy "$spec" --domain "$domain" \
       > "$run/gateway.log" 2>&1 &
     gw_pid=$!
     # Until every robot arrived, or the emulator's 33 s are over.
