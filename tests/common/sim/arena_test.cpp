@@ -14,6 +14,7 @@
 #include "common/sim/reward.h"
 #include "common/util/config_error.h"
 #include "common/util/rng.h"
+#include "common/util/sha256.h"
 
 namespace mact::common {
 namespace {
@@ -445,6 +446,82 @@ TEST(ArenaTest, CollisionsAreCountedAndPenalised) {
   EXPECT_GT(arena.metrics().danger_rate_agents, 0.0);
   EXPECT_EQ(arena.metrics().danger_rate_agents, arena.metrics().danger_rate);
   EXPECT_EQ(arena.metrics().danger_rate_obstacles, 0.0);
+}
+
+// The fixed layout (arena.random off, the default) is bit-identical to the
+// arena before the random layouts existed: SHA-256 of every observation,
+// reward, flag and collision count of 3 episodes in each of 4 scenarios, and
+// of their metrics, recorded on the code before the change (commit 1655edc).
+// Actions mix go-to-goal and seeded noise so that episodes see arrivals,
+// danger and walls. The digests depend on the floating-point code the compiler
+// emits (-O3 -march=native on x86-64 here): a build for another CPU may need
+// them re-recorded from the failure message, on code known to be unchanged.
+std::string fixed_layout_trace_digest(const ScenarioConfig& config, std::uint64_t seed_base) {
+  Sha256 hash;
+  Arena arena(config);
+  const auto n = static_cast<std::size_t>(arena.num_agents());
+  std::vector<float> actions(2 * n);
+  for (std::uint64_t episode = 0; episode < 3; ++episode) {
+    const std::uint64_t seed = derive_seed(seed_base, episode);
+    arena.reset(seed);
+    Rng noise(seed ^ 0x5EEDULL);
+    hash.update(arena.observations(), n * static_cast<std::size_t>(arena.obs_dim()) * sizeof(float));
+    while (!arena.done()) {
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto goal = go_to_goal(arena.agent_kinematics(static_cast<int>(i)), arena.goal(static_cast<int>(i)));
+        // Top 24 bits as a float in [-1, 1): the same on every standard library.
+        const float a = static_cast<float>(noise() >> 40) * 0x1.0p-23F - 1.0F;
+        const float b = static_cast<float>(noise() >> 40) * 0x1.0p-23F - 1.0F;
+        actions[2 * i] = i % 3 == 0 ? a : 0.7F * goal[0] + 0.3F * a;
+        actions[2 * i + 1] = i % 3 == 0 ? b : 0.7F * goal[1] + 0.3F * b;
+      }
+      arena.step(actions.data());
+      const StepResult& r = arena.last_step();
+      hash.update(arena.observations(), n * static_cast<std::size_t>(arena.obs_dim()) * sizeof(float));
+      hash.update(r.reward.data(), n * sizeof(float));
+      hash.update(r.terminal.data(), n);
+      hash.update(r.truncated.data(), n);
+      hash.update(r.active_before.data(), n);
+      hash.update(r.danger.data(), n);
+      hash.update(r.danger_kinds.data(), n);
+      hash.update(r.arrived.data(), n);
+      hash.update(r.collisions.data(), n * sizeof(int));
+    }
+    const EpisodeMetrics m = arena.metrics();
+    const double numbers[] = {m.success ? 1.0 : 0.0,     static_cast<double>(m.steps),
+                              static_cast<double>(m.num_arrived), m.danger_rate,
+                              m.danger_rate_agents,           m.danger_rate_obstacles,
+                              m.danger_rate_walls,            static_cast<double>(m.collisions),
+                              m.mean_path_length,             m.mean_return};
+    hash.update(numbers, sizeof(numbers));
+    const int truncated = arena.truncated() ? 1 : 0;
+    hash.update(&truncated, sizeof(truncated));
+  }
+  return hash.hex();
+}
+
+TEST(ArenaTest, FixedLayoutTracesAreBitIdenticalToBeforeRandomLayouts) {
+  ScenarioConfig jitter_stop;  // the training/evaluation defaults: 10 agents, jitter, stop mode
+  ScenarioConfig symmetric;
+  symmetric.starts.jitter = false;
+  ScenarioConfig continue_mode;
+  continue_mode.episode.arrival_mode = ArrivalMode::kContinue;
+  continue_mode.episode.max_steps = 400;
+  continue_mode.reward.c_proximity = -0.2;
+  continue_mode.reward.proximity_margin = 0.04;
+  ScenarioConfig five;
+  five.agents.num_agents = 5;
+  const std::string digests[4] = {fixed_layout_trace_digest(jitter_stop, 11),
+                                  fixed_layout_trace_digest(symmetric, 12),
+                                  fixed_layout_trace_digest(continue_mode, 13),
+                                  fixed_layout_trace_digest(five, 14)};
+  const char* expected[4] = {
+      "269d89d7185390aad2a84f824fa18de4fa76b7ef81bd77fb521b0ea98152b0cc",
+      "290ff94744f04a737c61a8c1c0b88dbea04fdc5d01f3dc7db0fe7ebdc935e2cf",
+      "1fe9db6b9932acc9af8b777c2c90f4f64a04fb85778f53af239467cba59c000d",
+      "8a038093ab7fba41b076bba69d4fe019c11cbe258c5007c7693e9597396ff558",
+  };
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(digests[k], expected[k]) << "scenario " << k;
 }
 
 TEST(ArenaBatchTest, GathersObservationsAndStepsEveryArena) {
