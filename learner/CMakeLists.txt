@@ -15,6 +15,8 @@ add_library(mact_local_trainer
   local_trainer.cpp
   training_run.cpp
   learning_curve.cpp
+  # stages: in one config, run one after another (mact_train)
+  training_stages.cpp
 )
 add_library(mact::local_trainer ALIAS mact_local_trainer)
 target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor mact::dds_messages

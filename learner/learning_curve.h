@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "actor/evaluation.h"
 
@@ -50,12 +51,27 @@ class CurveWriter {
  public:
   /// Throws ConfigError naming the file when it cannot be opened.
   /// append: keep the rows of an existing file (a resumed run).
-  explicit CurveWriter(const std::string& path, bool append = false);
+  /// stage_column: a trailing `stage` column (the combined curve of a staged
+  /// run, learner/training_stages.h); tools that read columns by name (e.g.
+  /// deploy/plot_curves.sh) read both kinds.
+  explicit CurveWriter(const std::string& path, bool append = false, bool stage_column = false);
+  /// A row without the stage column (a writer made without stage_column).
   void write(const CurvePoint& point);
+  /// A row with the stage column (a writer made with stage_column); `stage`
+  /// is a stage name (letters, digits, '_': no CSV quoting needed).
+  void write(const CurvePoint& point, const std::string& stage);
 
  private:
+  void write_fields(const CurvePoint& point);
+
   std::ofstream file_;
+  bool stage_column_;
 };
+
+/// The rows of a curve.csv written by CurveWriter, columns found by their
+/// header names (a `stage` column is ignored). Throws ConfigError naming the
+/// file when it cannot be read, lacks a column or holds a malformed row.
+std::vector<CurvePoint> read_curve(const std::string& path);
 
 /// The progress line of an evaluation; `extra` is appended (e.g. "beta 0.500").
 void log_evaluation(const CurvePoint& point, double eval_seconds, const std::string& extra);

@@ -64,8 +64,15 @@ LearnerCoreConfig TrainerConfig::learner_core_config() const {
 }
 
 TrainerConfig load_trainer_config(const std::string& path) {
+  return read_trainer_config(common::load_yaml_file(path), path);
+}
+
+TrainerConfig read_trainer_config(const YAML::Node& root, const std::string& path) {
+  if (root.IsMap() && root["stages"]) {
+    throw common::ConfigError(path + ".stages: a staged config is run by mact_train (learner/training_stages.h); "
+                              "each stage's effective config is <output_dir>/<k>_<name>/config.yaml");
+  }
   TrainerConfig config;
-  const YAML::Node root = common::load_yaml_file(path);
   common::FieldReader reader(root, path);
   std::string algorithm = to_string(config.algorithm);
   reader.read("algorithm", algorithm);

@@ -11,6 +11,8 @@
 #include <memory>
 #include <string>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/dds/service_config.h"
 #include "common/sim/scenario_config.h"
 #include "discriminator/beta_solver.h"
@@ -90,6 +92,12 @@ struct TrainerConfig {
 /// Reads a trainer YAML strictly (unknown keys throw ConfigError naming them),
 /// loads the scenario it names and validates everything.
 TrainerConfig load_trainer_config(const std::string& path);
+
+/// The same from a YAML tree already loaded (e.g. one stage's merged config,
+/// learner/training_stages.h); `context` names it in errors ("file.yaml",
+/// "file.yaml:stages[1] (stage2)"). A tree holding `stages:` is refused:
+/// stages are expanded by load_training_stages, not read as one config.
+TrainerConfig read_trainer_config(const YAML::Node& root, const std::string& context);
 
 class LocalTrainer {
  public:

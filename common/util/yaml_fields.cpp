@@ -18,20 +18,22 @@ YAML::Node parse_yaml_file(const std::string& path) {
   }
 }
 
-// Overlays `overlay` onto `target` (a mapping): mappings merge key by key,
-// anything else (scalars, lists, null) replaces.
-void merge_into(YAML::Node target, const YAML::Node& overlay) {
+}  // namespace
+
+void merge_yaml(YAML::Node target, const YAML::Node& overlay) {
   for (const auto& entry : overlay) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& value = entry.second;
     const YAML::Node& existing = static_cast<const YAML::Node&>(target)[key];
     if (value.IsMap() && existing && existing.IsMap()) {
-      merge_into(target[key], value);
+      merge_yaml(target[key], value);
     } else {
       target[key] = YAML::Clone(value);
     }
   }
 }
+
+namespace {
 
 YAML::Node load_with_base(const std::string& path, std::vector<std::string>& chain) {
   if (std::find(chain.begin(), chain.end(), path) != chain.end() || chain.size() >= 16) {
@@ -50,7 +52,7 @@ YAML::Node load_with_base(const std::string& path, std::vector<std::string>& cha
   YAML::Node merged = YAML::Clone(load_with_base(base_path, chain));
   if (!merged.IsMap()) throw ConfigError(path + ".base = '" + base_path + "': not a mapping of key: value");
   node.remove("base");
-  merge_into(merged, node);
+  merge_yaml(merged, node);
   return merged;
 }
 

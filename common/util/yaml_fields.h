@@ -23,6 +23,13 @@ namespace mact::common {
 /// any config: an unknown key in an overlay is an error naming it.
 YAML::Node load_yaml_file(const std::string& path);
 
+/// Lays `overlay` (a mapping) over `target` (a mapping, modified in place):
+/// a key whose value is a mapping in both merges key by key (recursively);
+/// any other value (a number, a string, a list, null) replaces the target's,
+/// and keys only in `overlay` are added (deep copies). The one merge rule of
+/// MACT's configs: `base:` overlays and mact_train's `stages:` both use it.
+void merge_yaml(YAML::Node target, const YAML::Node& overlay);
+
 /// Reads the fields of one YAML mapping. Missing keys keep the struct's
 /// default; finish() throws on keys that were never read (typos, unknown keys).
 class FieldReader {

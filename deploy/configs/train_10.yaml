@@ -1,6 +1,9 @@
 # mact_train: MACT on the 10-agent scenario. Every key is optional; the
 # values here are the defaults of learner/local_trainer.h (sac.hidden_sizes:
 # the library default is 256 x 256; 128 x 128 is our measured choice).
+# Any config may start with `base: other.yaml` and hold only what it changes; a
+# `stages:` list runs stages one after another from one command, each from the
+# previous one's checkpoint (learner/training_stages.h, experiments/recipe_10.yaml).
 algorithm: mact               # sac | mact
 scenario: deploy/configs/scenario_10.yaml
 train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop

@@ -1,0 +1,249 @@
+#include "learner/training_stages.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+
+namespace mact::learner {
+
+namespace {
+
+bool valid_stage_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+  });
+}
+
+std::string scalar_string(const YAML::Node& node, const std::string& context) {
+  if (!node.IsScalar()) throw common::ConfigError(context + ": must be a string");
+  return node.Scalar();
+}
+
+void write_effective_config(const TrainingStage& stage, const std::string& plan_path, int num_stages) {
+  const std::string path = stage.dir + "/config.yaml";
+  std::ofstream file(path, std::ios::trunc);
+  if (!file) throw common::ConfigError(path + ": cannot open for writing");
+  YAML::Emitter out;
+  out << stage.effective;
+  file << "# The effective config of stage " << stage.index + 1 << " of " << num_stages << " ('"
+       << stage.name << "') of " << plan_path << ",\n"
+       << "# written by mact_train; runs this stage alone: mact_train -c " << path << "\n"
+       << out.c_str() << '\n';
+  if (!file) throw common::ConfigError(path + ": write failed");
+}
+
+}  // namespace
+
+int StagedTrainingPlan::stage_index(const std::string& name) const {
+  std::string names;
+  for (const TrainingStage& stage : stages) {
+    if (stage.name == name) return stage.index;
+    names += (names.empty() ? "" : ", ") + stage.name;
+  }
+  throw common::ConfigError(path + ": no stage named '" + name + "' (stages: " + names + ")");
+}
+
+bool config_file_has_stages(const std::string& path) {
+  const YAML::Node root = common::load_yaml_file(path);
+  return root.IsMap() && root["stages"];
+}
+
+StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Node& overrides) {
+  const YAML::Node root = common::load_yaml_file(path);
+  if (!root.IsMap()) throw common::ConfigError(path + ": expected a mapping of key: value");
+  const YAML::Node list = root["stages"];
+  if (!list || !list.IsSequence() || list.size() == 0) {
+    throw common::ConfigError(path + ".stages: must be a non-empty list of stages (mappings: name, then "
+                              "the keys the stage changes)");
+  }
+  YAML::Node shared = YAML::Clone(root);
+  shared.remove("stages");
+
+  YAML::Node run_overrides =
+      overrides && overrides.IsMap() ? YAML::Clone(overrides) : YAML::Node(YAML::NodeType::Map);
+  StagedTrainingPlan plan;
+  plan.path = path;
+  plan.output_dir = TrainerConfig{}.output_dir;
+  if (shared["output_dir"]) plan.output_dir = scalar_string(shared["output_dir"], path + ".output_dir");
+  if (run_overrides["output_dir"]) {
+    plan.output_dir = scalar_string(run_overrides["output_dir"], "output_dir (override)");
+    run_overrides.remove("output_dir");
+  }
+  if (plan.output_dir.empty()) throw common::ConfigError(path + ".output_dir: must be a non-empty path");
+  std::string first_init_checkpoint;
+  if (run_overrides["init_checkpoint"]) {
+    first_init_checkpoint = scalar_string(run_overrides["init_checkpoint"], "init_checkpoint (override)");
+    run_overrides.remove("init_checkpoint");
+  }
+
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node stage_node = list[i];
+    const int k = static_cast<int>(i);
+    std::string where = path + ":stages[" + std::to_string(k) + "]";
+    if (!stage_node.IsMap()) {
+      throw common::ConfigError(where + ": must be a mapping (name, then the keys the stage changes)");
+    }
+    if (!stage_node["name"]) throw common::ConfigError(where + ".name: required (letters, digits, '_')");
+    const std::string name = scalar_string(stage_node["name"], where + ".name");
+    if (!valid_stage_name(name)) {
+      throw common::ConfigError(where + ".name = '" + name + "': only letters, digits and '_'");
+    }
+    for (const TrainingStage& earlier : plan.stages) {
+      if (earlier.name == name) {
+        throw common::ConfigError(where + ".name = '" + name + "': stages[" + std::to_string(earlier.index) +
+                                  "] has that name too (names must be unique)");
+      }
+    }
+    where += " (" + name + ")";
+    if (stage_node["output_dir"]) {
+      throw common::ConfigError(where + ".output_dir: a stage writes into <output_dir>/" + std::to_string(k) +
+                                "_" + name + "; set output_dir once, outside the stages");
+    }
+    if (stage_node["stages"] || stage_node["base"]) {
+      throw common::ConfigError(where + (stage_node["stages"] ? ".stages" : ".base") +
+                                ": not allowed inside a stage");
+    }
+    if (k > 0 && stage_node["init_checkpoint"]) {
+      throw common::ConfigError(where + ".init_checkpoint: only the first stage may set it; stage " +
+                                std::to_string(k) + " starts from stage " + std::to_string(k - 1) +
+                                "'s checkpoint.bin");
+    }
+
+    TrainingStage stage;
+    stage.name = name;
+    stage.index = k;
+    stage.dir = plan.output_dir + "/" + std::to_string(k) + "_" + name;
+    YAML::Node overlay = YAML::Clone(stage_node);
+    overlay.remove("name");
+    stage.effective = YAML::Clone(shared);
+    common::merge_yaml(stage.effective, overlay);
+    common::merge_yaml(stage.effective, run_overrides);
+    stage.effective["output_dir"] = stage.dir;
+    if (k > 0) {
+      stage.effective["init_checkpoint"] = plan.stages.back().dir + "/checkpoint.bin";
+    } else if (!first_init_checkpoint.empty()) {
+      stage.effective["init_checkpoint"] = first_init_checkpoint;
+    }
+    try {
+      stage.config = read_trainer_config(stage.effective, where);
+    } catch (const common::ConfigError& e) {
+      // Range checks name "trainer.<field>" (or the scenario file): say which stage.
+      const std::string message = e.what();
+      if (message.find(where) != std::string::npos) throw;
+      throw common::ConfigError(where + ": " + message);
+    }
+    plan.stages.push_back(std::move(stage));
+  }
+  return plan;
+}
+
+StagedTrainer::StagedTrainer(StagedTrainingPlan plan) : plan_(std::move(plan)) {
+  if (plan_.stages.empty()) throw common::ConfigError(plan_.path + ".stages: no stages");
+}
+
+void StagedTrainer::stop() {
+  stop_requested_.store(true);
+  if (LocalTrainer* trainer = current_.load()) trainer->stop();
+}
+
+StagedRunResult StagedTrainer::run(const std::string& from_stage,
+                                   const std::function<void(int stage, const CurvePoint&)>& on_point) {
+  namespace fs = std::filesystem;
+  const int num_stages = static_cast<int>(plan_.stages.size());
+  const int first = from_stage.empty() ? 0 : plan_.stage_index(from_stage);
+
+  // Everything a resumed run needs is checked before the combined curve is rewritten.
+  std::vector<std::vector<CurvePoint>> earlier_curves;
+  for (int k = 0; k < first; ++k) {
+    earlier_curves.push_back(read_curve(plan_.stages[static_cast<std::size_t>(k)].dir + "/curve.csv"));
+  }
+  if (first > 0) {
+    const std::string& checkpoint = plan_.stages[static_cast<std::size_t>(first)].config.init_checkpoint;
+    if (!fs::exists(checkpoint)) {
+      throw common::ConfigError(checkpoint + ": no checkpoint of stage '" +
+                                plan_.stages[static_cast<std::size_t>(first - 1)].name +
+                                "' to start stage '" + from_stage + "' from");
+    }
+  }
+
+  fs::create_directories(plan_.output_dir);
+  // The run's folder holds a final policy only once every stage has finished.
+  std::error_code ignored;
+  fs::remove(plan_.output_dir + "/policy.bin", ignored);
+  fs::remove(plan_.output_dir + "/checkpoint.bin", ignored);
+  CurveWriter curve(plan_.output_dir + "/curve.csv", false, true);
+
+  std::int64_t env_offset = 0;
+  std::int64_t updates_offset = 0;
+  double wall_offset = 0.0;
+  for (int k = 0; k < first; ++k) {
+    const std::vector<CurvePoint>& points = earlier_curves[static_cast<std::size_t>(k)];
+    for (CurvePoint p : points) {
+      p.env_steps += env_offset;
+      p.wall_seconds += wall_offset;
+      p.updates += updates_offset;
+      curve.write(p, plan_.stages[static_cast<std::size_t>(k)].name);
+    }
+    if (!points.empty()) {
+      env_offset += points.back().env_steps;
+      updates_offset += points.back().updates;
+      wall_offset += points.back().wall_seconds;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const double resumed_wall = wall_offset;
+
+  StagedRunResult result;
+  for (int k = first; k < num_stages && !stop_requested_.load(); ++k) {
+    const TrainingStage& stage = plan_.stages[static_cast<std::size_t>(k)];
+    fs::create_directories(stage.dir);
+    write_effective_config(stage, plan_.path, num_stages);
+    spdlog::info("stage {} of {}: '{}', {} env steps into {}/{}", k + 1, num_stages, stage.name,
+                 stage.config.env_steps, stage.dir,
+                 stage.config.init_checkpoint.empty() ? "" : ", from " + stage.config.init_checkpoint);
+    LocalTrainer trainer(stage.config);
+    current_.store(&trainer);
+    if (stop_requested_.load()) trainer.stop();
+    const double stage_wall_offset =
+        resumed_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    CurvePoint last;
+    trainer.run([&](const CurvePoint& p) {
+      last = p;
+      CurvePoint combined = p;
+      combined.env_steps += env_offset;
+      combined.wall_seconds += stage_wall_offset;
+      combined.updates += updates_offset;
+      curve.write(combined, stage.name);
+      if (on_point) on_point(k, p);
+    });
+    current_.store(nullptr);
+    result.last_stage = k;
+    result.last_stage_env_steps = last.env_steps;
+    env_offset += last.env_steps;
+    updates_offset += last.updates;
+    if (last.env_steps < stage.config.env_steps) break;  // stopped inside this stage
+  }
+
+  const TrainingStage& final_stage = plan_.stages.back();
+  result.completed =
+      result.last_stage == num_stages - 1 && result.last_stage_env_steps >= final_stage.config.env_steps;
+  if (result.completed) {
+    fs::copy_file(final_stage.dir + "/policy.bin", plan_.output_dir + "/policy.bin",
+                  fs::copy_options::overwrite_existing);
+    fs::copy_file(final_stage.dir + "/checkpoint.bin", plan_.output_dir + "/checkpoint.bin",
+                  fs::copy_options::overwrite_existing);
+    spdlog::info("all {} stages done: {} env steps; wrote {}/curve.csv and copied stage '{}''s policy.bin, "
+                 "checkpoint.bin there",
+                 num_stages, env_offset, plan_.output_dir, final_stage.name);
+  }
+  return result;
+}
+
+}  // namespace mact::learner

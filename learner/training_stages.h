@@ -1,0 +1,107 @@
+#pragma once
+/// Training stages: one trainer config that holds several stages, run one
+/// after another by one command (mact_train), each starting from the previous
+/// stage's checkpoint.
+///
+///   base: deploy/configs/train_10.yaml      # optional (common/util/yaml_fields.h)
+///   output_dir: runs/recipe_10
+///   stages:
+///     - name: stage1                        # letters, digits, '_'; unique
+///       env_steps: 600000
+///     - name: stage2
+///       scenario: deploy/configs/experiments/scenario_10_stage2.yaml
+///       warmup_env_steps: 0
+///
+/// Each stage is an overlay (common::merge_yaml, the rule of `base:`) on the
+/// config without its `stages` key, read as strictly as any trainer config
+/// (an unknown key is an error naming the stage and the key). Stage k writes
+/// into <output_dir>/<k>_<name>/ (curve.csv, policy.bin, checkpoint.bin and
+/// config.yaml, its exact effective config, runnable alone with mact_train -c).
+/// Stage k > 0 starts from stage k-1's checkpoint.bin (as init_checkpoint
+/// does: networks, Adam states, alpha and update count; buffer, energy model
+/// and beta afresh); only the first stage may set init_checkpoint, no stage
+/// may set output_dir. <output_dir>/curve.csv continues across the stages:
+/// env steps, wall seconds and updates counted from the run's start, and a
+/// trailing `stage` column. When every stage has finished, the last stage's
+/// policy.bin and checkpoint.bin are copied to <output_dir>/.
+///
+/// Usage: StagedTrainer trainer(load_training_stages(path)); trainer.run();
+/// stop() (signal-safe) ends the running stage as LocalTrainer::stop() does
+/// and starts no later stage; run(from_stage) reruns the stages from one on.
+
+#include <yaml-cpp/yaml.h>
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "learner/learning_curve.h"
+#include "learner/local_trainer.h"
+
+namespace mact::learner {
+
+/// One stage, expanded.
+struct TrainingStage {
+  std::string name;      ///< letters, digits, '_'
+  int index = 0;         ///< position in `stages:`, from 0
+  std::string dir;       ///< <output_dir>/<index>_<name>
+  YAML::Node effective;  ///< the merged YAML this stage runs (written to dir/config.yaml)
+  TrainerConfig config;  ///< `effective` read strictly and validated
+};
+
+/// A staged config, expanded.
+struct StagedTrainingPlan {
+  std::string path;        ///< the config file
+  std::string output_dir;  ///< the run's folder
+  std::vector<TrainingStage> stages;  ///< at least one
+
+  /// Index of the stage called `name`; throws ConfigError listing the names.
+  int stage_index(const std::string& name) const;
+};
+
+/// True when the config file (after its `base:` chain) holds a `stages` key.
+bool config_file_has_stages(const std::string& path);
+
+/// Reads a staged config: `stages` must be a non-empty list of mappings, each
+/// with a unique `name`; every stage's merged config is read strictly and
+/// validated (errors name "<path>:stages[k] (<name>)" and the key).
+/// `overrides` (a mapping of trainer keys, possibly null) is laid over every
+/// stage after its own overlay - mact_train's command-line overrides - except
+/// `output_dir` (the run's folder) and `init_checkpoint` (the first stage's).
+StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Node& overrides = {});
+
+/// How a staged run ended.
+struct StagedRunResult {
+  bool completed = false;  ///< every stage ran to its env-step budget
+  int last_stage = -1;     ///< index of the last stage that ran (-1: none)
+  std::int64_t last_stage_env_steps = 0;  ///< env steps that stage ran
+};
+
+/// Runs the stages of a plan in one process, one LocalTrainer at a time.
+class StagedTrainer {
+ public:
+  explicit StagedTrainer(StagedTrainingPlan plan);
+
+  /// Runs the stages from `from_stage` (a stage name; empty: the first) to
+  /// the last, or until stop(). Starting at stage k > 0 needs stage k-1's
+  /// checkpoint.bin and curve.csv on disk (a ConfigError names the missing
+  /// file): the combined curve is rebuilt from stages 0..k-1's curves.
+  /// `on_point` sees each stage's curve rows (stage-local counts) with the
+  /// stage's index.
+  StagedRunResult run(const std::string& from_stage = {},
+                      const std::function<void(int stage, const CurvePoint&)>& on_point = {});
+  /// Signal-safe: ends the running stage after its current step (it writes
+  /// its files) and starts no later stage.
+  void stop();
+
+  const StagedTrainingPlan& plan() const { return plan_; }
+
+ private:
+  StagedTrainingPlan plan_;
+  std::atomic<bool> stop_requested_{false};
+  std::atomic<LocalTrainer*> current_{nullptr};
+};
+
+}  // namespace mact::learner

@@ -1,0 +1,194 @@
+// Staged training configs (learner/training_stages.h): how `stages:` is read
+// and checked, and that deploy/configs/experiments/recipe_10.yaml is the
+// measured two-config recipe it replaces, key by key.
+#include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/util/config_error.h"
+#include "common/util/yaml_fields.h"
+#include "learner/training_stages.h"
+#include "tests/common/process/process_test_util.h"
+
+namespace mact::learner {
+namespace {
+
+// Scalars are equal as text, or as numbers when both read as one (2.0e-5 == 0.00002).
+bool same_scalar(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  try {
+    std::size_t used_a = 0;
+    std::size_t used_b = 0;
+    const double x = std::stod(a, &used_a);
+    const double y = std::stod(b, &used_b);
+    return used_a == a.size() && used_b == b.size() && x == y;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// Appends to `differences` every place where the trees differ, skipping the
+// top-level keys in `skip`.
+void compare_trees(const YAML::Node& a, const YAML::Node& b, const std::string& where,
+                   const std::vector<std::string>& skip, std::vector<std::string>& differences) {
+  if (a.Type() != b.Type()) {
+    differences.push_back(where + ": node types differ");
+    return;
+  }
+  if (a.IsScalar()) {
+    if (!same_scalar(a.Scalar(), b.Scalar())) differences.push_back(where + ": " + a.Scalar() + " vs " + b.Scalar());
+  } else if (a.IsSequence()) {
+    if (a.size() != b.size()) {
+      differences.push_back(where + ": lists of different lengths");
+      return;
+    }
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      compare_trees(a[i], b[i], where + "[" + std::to_string(i) + "]", {}, differences);
+    }
+  } else if (a.IsMap()) {
+    auto skipped = [&](const std::string& key) { return std::find(skip.begin(), skip.end(), key) != skip.end(); };
+    for (const auto& entry : a) {
+      const std::string key = entry.first.as<std::string>();
+      if (skipped(key)) continue;
+      if (!b[key]) {
+        differences.push_back(where + "." + key + ": only in the first");
+        continue;
+      }
+      compare_trees(entry.second, b[key], where + "." + key, {}, differences);
+    }
+    for (const auto& entry : b) {
+      const std::string key = entry.first.as<std::string>();
+      if (!skipped(key) && !a[key]) differences.push_back(where + "." + key + ": only in the second");
+    }
+  }
+}
+
+TEST(TrainingStagesTest, RecipeTenStagesAreTheTwoMeasuredConfigs) {
+  const StagedTrainingPlan plan = load_training_stages("deploy/configs/experiments/recipe_10.yaml");
+  ASSERT_EQ(plan.stages.size(), 2u);
+  EXPECT_EQ(plan.stages[0].name, "stage1");
+  EXPECT_EQ(plan.stages[1].name, "stage2");
+  const char* old_files[] = {"deploy/configs/experiments/train_10_tolerance_2e-5_slot_guard.yaml",
+                             "deploy/configs/experiments/finetune_10_stage2_tolerance_3e-6_slot_guard.yaml"};
+  for (std::size_t k = 0; k < 2; ++k) {
+    std::vector<std::string> differences;
+    compare_trees(plan.stages[k].effective, common::load_yaml_file(old_files[k]), plan.stages[k].name,
+                  {"output_dir", "init_checkpoint"}, differences);
+    EXPECT_TRUE(differences.empty()) << old_files[k] << ": " << ::testing::PrintToString(differences);
+  }
+  // The comparison can fail: train_10.yaml itself is not stage 1.
+  std::vector<std::string> differences;
+  compare_trees(plan.stages[0].effective, common::load_yaml_file("deploy/configs/train_10.yaml"), "train_10",
+                {"output_dir", "init_checkpoint"}, differences);
+  EXPECT_GE(differences.size(), 3u) << ::testing::PrintToString(differences);
+
+  // The numbers that make the recipe, as read by the trainer.
+  const TrainerConfig& first = plan.stages[0].config;
+  const TrainerConfig& second = plan.stages[1].config;
+  EXPECT_EQ(first.env_steps, 600'000);
+  EXPECT_EQ(second.env_steps, 300'000);
+  EXPECT_EQ(first.beta_solver.tolerance, 2.0e-5f);
+  EXPECT_EQ(second.beta_solver.tolerance, 3.0e-6f);
+  ASSERT_TRUE(second.mixup.max_slot_jump);
+  EXPECT_EQ(*second.mixup.max_slot_jump, 0.25f);
+  EXPECT_EQ(second.warmup_env_steps, 0);
+  EXPECT_EQ(second.train_arrival_mode, common::ArrivalMode::kStop);
+  EXPECT_EQ(first.output_dir, "runs/experiments/recipe_10/0_stage1");
+  EXPECT_TRUE(first.init_checkpoint.empty());
+  EXPECT_EQ(second.init_checkpoint, "runs/experiments/recipe_10/0_stage1/checkpoint.bin");
+}
+
+class StagedConfigErrors : public ::testing::Test {
+ protected:
+  // Writes a staged config (train_5.yaml as base) with `stages_yaml` as its stages.
+  std::string write(const std::string& stages_yaml) {
+    const std::string path = dir_.file("staged_" + std::to_string(count_++) + ".yaml");
+    std::ofstream(path) << "base: deploy/configs/train_5.yaml\noutput_dir: " << dir_.file("out") << "\n"
+                        << stages_yaml;
+    return path;
+  }
+  // The message of the ConfigError that loading `stages_yaml` throws.
+  std::string error_of(const std::string& stages_yaml) {
+    try {
+      load_training_stages(write(stages_yaml));
+    } catch (const common::ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted:\n" << stages_yaml;
+    return "";
+  }
+
+  process::testing::ScratchDir dir_{"mact_training_stages_test"};
+  int count_ = 0;
+};
+
+TEST_F(StagedConfigErrors, UnknownKeyInAStageNamesTheStageAndTheKey) {
+  const std::string message = error_of(
+      "stages:\n  - name: first\n  - name: second\n    mixup:\n      max_slot_jmp: 0.25\n");
+  EXPECT_NE(message.find("stages[1] (second).mixup"), std::string::npos) << message;
+  EXPECT_NE(message.find("max_slot_jmp"), std::string::npos) << message;
+  const std::string top = error_of("stages:\n  - name: first\n    env_step: 10\n");
+  EXPECT_NE(top.find("stages[0] (first)"), std::string::npos) << top;
+  EXPECT_NE(top.find("env_step"), std::string::npos) << top;
+  // A bad value is named the same way.
+  const std::string value = error_of("stages:\n  - name: first\n  - name: second\n    env_steps: 0\n");
+  EXPECT_NE(value.find("stages[1] (second): trainer.env_steps"), std::string::npos) << value;
+}
+
+TEST_F(StagedConfigErrors, StagesMustBeANonEmptyListOfNamedMappings) {
+  EXPECT_NE(error_of("stages: []\n").find(".stages: must be a non-empty list"), std::string::npos);
+  EXPECT_NE(error_of("stages: first\n").find(".stages: must be a non-empty list"), std::string::npos);
+  EXPECT_NE(error_of("stages:\n  - first\n").find("stages[0]: must be a mapping"), std::string::npos);
+  EXPECT_NE(error_of("stages:\n  - env_steps: 10\n").find("stages[0].name: required"), std::string::npos);
+  EXPECT_NE(error_of("stages:\n  - name: stage-1\n").find("only letters, digits and '_'"), std::string::npos);
+  const std::string duplicate = error_of("stages:\n  - name: a\n  - name: b\n  - name: a\n");
+  EXPECT_NE(duplicate.find("stages[2].name = 'a': stages[0] has that name too"), std::string::npos) << duplicate;
+}
+
+TEST_F(StagedConfigErrors, OnlyTheFirstStageMaySetInitCheckpointAndNoneOutputDir) {
+  const std::string later = error_of(
+      "stages:\n  - name: a\n    init_checkpoint: x.bin\n  - name: b\n    init_checkpoint: y.bin\n");
+  EXPECT_NE(later.find("stages[1] (b).init_checkpoint: only the first stage may set it"), std::string::npos)
+      << later;
+  EXPECT_NE(error_of("stages:\n  - name: a\n    output_dir: elsewhere\n").find("stages[0] (a).output_dir"),
+            std::string::npos);
+
+  const StagedTrainingPlan plan =
+      load_training_stages(write("stages:\n  - name: a\n    init_checkpoint: x.bin\n  - name: b\n"));
+  EXPECT_EQ(plan.stages[0].config.init_checkpoint, "x.bin");
+  EXPECT_EQ(plan.stages[1].config.init_checkpoint, dir_.file("out") + "/0_a/checkpoint.bin");
+  EXPECT_EQ(plan.stages[1].config.output_dir, dir_.file("out") + "/1_b");
+  EXPECT_EQ(plan.stage_index("b"), 1);
+  EXPECT_THROW(plan.stage_index("c"), common::ConfigError);
+}
+
+TEST_F(StagedConfigErrors, OverridesApplyToEveryStageAndAPlainReaderRefusesStages) {
+  YAML::Node overrides;
+  overrides["env_steps"] = 123;
+  overrides["output_dir"] = dir_.file("elsewhere");
+  overrides["init_checkpoint"] = "start.bin";
+  const std::string path = write("stages:\n  - name: a\n    env_steps: 10\n    seed: 3\n  - name: b\n");
+  const StagedTrainingPlan plan = load_training_stages(path, overrides);
+  EXPECT_EQ(plan.output_dir, dir_.file("elsewhere"));
+  EXPECT_EQ(plan.stages[0].config.env_steps, 123);
+  EXPECT_EQ(plan.stages[1].config.env_steps, 123);
+  EXPECT_EQ(plan.stages[0].config.seed, 3u);
+  EXPECT_EQ(plan.stages[1].config.seed, 1u);  // a stage overlays the shared config, not the stage before
+  EXPECT_EQ(plan.stages[0].config.init_checkpoint, "start.bin");
+  EXPECT_EQ(plan.stages[1].config.init_checkpoint, dir_.file("elsewhere") + "/0_a/checkpoint.bin");
+
+  EXPECT_TRUE(config_file_has_stages(path));
+  EXPECT_FALSE(config_file_has_stages("deploy/configs/train_10.yaml"));
+  try {
+    load_trainer_config(path);
+    ADD_FAILURE() << "load_trainer_config read a staged config";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(".stages: a staged config"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace mact::learner
