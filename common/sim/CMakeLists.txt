@@ -3,6 +3,7 @@
 # dependency: no public header includes it.
 add_library(mact_sim
   scenario_config.cpp
+  layout.cpp
   observation.cpp
   reward.cpp
   metrics.cpp

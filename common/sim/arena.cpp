@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "common/check.h"
+#include "common/sim/layout.h"
 #include "common/sim/reward.h"
 #include "common/sim/wheels.h"
 #include "common/util/rng.h"
@@ -20,11 +22,6 @@ namespace {
 // world is simulated in decimetres instead, so slop and skin shrink tenfold
 // in metres.
 constexpr double kWorldScale = 10.0;
-
-// Uniform in [0, 1) from the top 53 bits: unlike std::uniform_real_distribution
-// this is the same on every standard library, so seeds mean the same everywhere.
-double uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-double uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
 
 double wrap_angle(double a) {
   a = std::remainder(a, 2.0 * std::numbers::pi);
@@ -59,6 +56,7 @@ struct Arena::Impl {
     result.danger_kinds.assign(un, 0);
     result.collisions.assign(un, 0);
     result.arrived.assign(un, 0);
+    if (!config.arena.random.enabled) obstacles = config.arena.obstacles;
   }
 
   void build_world() {
@@ -86,7 +84,7 @@ struct Arena::Impl {
     walls->CreateFixture(&wall_fixture);
 
     b2Body* cylinders = world->CreateBody(&static_def);
-    for (const Obstacle& o : config.arena.obstacles) {
+    for (const Obstacle& o : obstacles) {
       b2CircleShape circle;
       circle.m_p = to_world(o.x, o.y);
       circle.m_radius = static_cast<float>(o.radius * kWorldScale);
@@ -117,24 +115,20 @@ struct Arena::Impl {
     seed = new_seed;
     Rng rng(new_seed);
     const int n = config.agents.num_agents;
-    const StartConfig& s = config.starts;
+    StartsAndGoals drawn;
+    if (config.arena.random.enabled) {
+      RandomLayout layout = draw_random_layout(config, rng);
+      obstacles = std::move(layout.obstacles);
+      start_layout = layout.kind;
+      drawn = std::move(layout.agents);
+    } else {
+      drawn = draw_circle_starts(config, rng);
+    }
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      const double base = 2.0 * std::numbers::pi * i / n;
-      double start_angle = base;
-      double start_radius = s.circle_radius;
-      double goal_angle = base + std::numbers::pi;
-      double goal_radius = s.circle_radius;
-      double heading_offset = 0.0;
-      if (s.jitter) {
-        start_angle += uniform(rng, -s.angle_jitter, s.angle_jitter);
-        start_radius += uniform(rng, -s.radius_jitter, s.radius_jitter);
-        goal_angle += uniform(rng, -s.angle_jitter, s.angle_jitter);
-        goal_radius += uniform(rng, -s.radius_jitter, s.radius_jitter);
-        heading_offset = uniform(rng, -s.heading_jitter, s.heading_jitter);
-      }
-      starts[ui] = {start_radius * std::cos(start_angle), start_radius * std::sin(start_angle)};
-      goals[ui] = {goal_radius * std::cos(goal_angle), goal_radius * std::sin(goal_angle)};
+      const double heading_offset = drawn.heading_offsets[ui];
+      starts[ui] = drawn.starts[ui];
+      goals[ui] = drawn.goals[ui];
       // Positions as Box2D stores them (float), so that observation 0 and the
       // first step start from the same numbers.
       const b2Vec2 p = to_world(starts[ui].x, starts[ui].y);
@@ -234,7 +228,7 @@ struct Arena::Impl {
       const double previous = goal_distance[i];
       const double d = std::hypot(goals[i].x - positions[i].x, goals[i].y - positions[i].y);
       goal_distance[i] = d;
-      const CollisionCounts counts = count_collisions_by_kind(config, positions, static_cast<int>(i));
+      const CollisionCounts counts = count_collisions_by_kind(config, obstacles, positions, static_cast<int>(i));
       const int collisions = counts.total();
       result.collisions[i] = collisions;
       result.danger[i] = collisions > 0 ? 1 : 0;
@@ -276,7 +270,7 @@ struct Arena::Impl {
     const int dim = spec.dim();
     ObservationInput input;
     input.agents = agents;
-    input.obstacles = config.arena.obstacles;
+    input.obstacles = obstacles;
     input.arena_half_size = config.arena.half_size;
     for (std::size_t i = 0; i < agents.size(); ++i) {
       input.self = agents[i].kinematics;
@@ -299,6 +293,9 @@ struct Arena::Impl {
   std::vector<std::uint8_t> arrived;
   std::vector<float> observations;
   StepResult result;
+  // The episode's cylinders: config.arena.obstacles, or the random draw.
+  std::vector<Obstacle> obstacles;
+  StartLayout start_layout = StartLayout::kCircle;
   EpisodeRecorder recorder;
   std::uint64_t seed = 0;
   int step_count = 0;
@@ -352,7 +349,8 @@ Vec2 Arena::start(int i) const {
   MACT_CHECK(i >= 0 && i < num_agents()) << "agent " << i;
   return impl_->starts[static_cast<std::size_t>(i)];
 }
-const std::vector<Obstacle>& Arena::obstacles() const { return impl_->config.arena.obstacles; }
+const std::vector<Obstacle>& Arena::obstacles() const { return impl_->obstacles; }
+StartLayout Arena::start_layout() const { return impl_->start_layout; }
 double Arena::arena_half_size() const { return impl_->config.arena.half_size; }
 
 }  // namespace mact::common

@@ -64,7 +64,8 @@ class Arena {
   Arena(const Arena&) = delete;
   Arena& operator=(const Arena&) = delete;
 
-  /// Starts a new episode; starts, goals, jitter and headings are fully
+  /// Starts a new episode; starts, goals, jitter and headings (and, with
+  /// arena.random.enabled, the cylinders and the start layout) are fully
   /// determined by the seed.
   void reset(std::uint64_t seed);
 
@@ -110,7 +111,11 @@ class Arena {
   bool agent_active(int i) const;
   Vec2 goal(int i) const;
   Vec2 start(int i) const;
+  /// The current episode's cylinders: config().arena.obstacles, or with
+  /// arena.random.enabled the ones reset() drew (empty before the first reset).
   const std::vector<Obstacle>& obstacles() const;
+  /// The current episode's start layout (kCircle for the fixed arena).
+  StartLayout start_layout() const;
   double arena_half_size() const;
 
  private:

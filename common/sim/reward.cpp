@@ -28,6 +28,12 @@ int count_collisions(const ScenarioConfig& config, std::span<const Vec2> agent_p
 
 CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
                                          std::span<const Vec2> agent_positions, int self_index) {
+  return count_collisions_by_kind(config, config.arena.obstacles, agent_positions, self_index);
+}
+
+CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
+                                         std::span<const Obstacle> obstacles,
+                                         std::span<const Vec2> agent_positions, int self_index) {
   const Vec2 position = agent_positions[static_cast<std::size_t>(self_index)];
   const int num_agents = static_cast<int>(agent_positions.size());
   const double margin = config.reward.proximity_margin;
@@ -50,7 +56,7 @@ CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
           margin, collisions.agents);
   }
   const double obstacle_margin = config.reward.proximity_obstacles ? margin : 0.0;
-  for (const Obstacle& o : config.arena.obstacles) {
+  for (const Obstacle& o : obstacles) {
     visit(o.x - position.x, o.y - position.y, config.danger.obstacle_danger_distance(o.radius), obstacle_margin,
           collisions.obstacles);
   }

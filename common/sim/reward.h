@@ -49,6 +49,11 @@ std::uint8_t danger_kinds(const CollisionCounts& counts);
 /// by kind; total() is RewardInput::collisions.
 CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
                                          std::span<const Vec2> agent_positions, int self_index);
+/// The same with the episode's cylinders `obstacles` in place of
+/// config.arena.obstacles (a random arena's draw; Arena::obstacles()).
+CollisionCounts count_collisions_by_kind(const ScenarioConfig& config,
+                                         std::span<const Obstacle> obstacles,
+                                         std::span<const Vec2> agent_positions, int self_index);
 
 /// The shaping load of RewardConfig::c_proximity for agent `self_index`: the
 /// sum over other agents and obstacles (agents only when

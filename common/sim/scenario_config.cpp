@@ -1,9 +1,12 @@
 #include "common/sim/scenario_config.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <sstream>
 
+#include "common/sim/layout.h"
 #include "common/util/config_error.h"
 
 namespace mact::common {
@@ -16,6 +19,25 @@ ArrivalMode parse_arrival_mode(const std::string& text, const std::string& field
   if (text == "stop") return ArrivalMode::kStop;
   if (text == "continue") return ArrivalMode::kContinue;
   throw ConfigError(field + " = '" + text + "': must be 'stop' or 'continue'");
+}
+
+const char* to_string(StartLayout layout) {
+  switch (layout) {
+    case StartLayout::kCircle:
+      return "circle";
+    case StartLayout::kPairs:
+      return "pairs";
+    case StartLayout::kSwap:
+      return "swap";
+  }
+  return "?";
+}
+
+StartLayout parse_start_layout(const std::string& text, const std::string& field) {
+  if (text == "circle") return StartLayout::kCircle;
+  if (text == "pairs") return StartLayout::kPairs;
+  if (text == "swap") return StartLayout::kSwap;
+  throw ConfigError(field + " = '" + text + "': must be 'circle', 'pairs' or 'swap'");
 }
 
 std::vector<Obstacle> default_obstacle_layout() {
@@ -39,6 +61,97 @@ void require_int_in_range(const std::string& context, const std::string& field, 
   std::ostringstream what;
   what << "an integer in [" << lo << ", " << hi << "]";
   require(value >= lo && value <= hi, context, field, value, what.str());
+}
+
+std::string range_text(double lo, double hi) {
+  std::ostringstream text;
+  text << "[" << lo << ", " << hi << "]";
+  return text.str();
+}
+
+// Throws ConfigError "arena.random.<field> = <value>: must be <what>".
+void random_error(const std::string& field, const std::string& value, const std::string& what) {
+  throw ConfigError("arena.random." + field + " = " + value + ": must be " + what);
+}
+
+// Seeds of the trial draws validate() makes of a random arena (any fixed
+// numbers: they only probe whether the ranges fit).
+constexpr std::uint64_t kTrialSeedBase = 0x4C41594F5554ULL;  // "LAYOUT"
+constexpr int kTrialDraws = 16;
+
+void validate_random_arena(const ScenarioConfig& config) {
+  const RandomArenaConfig& r = config.arena.random;
+  const std::string context = "arena.random";
+  const double h = config.arena.half_size;
+  if (r.min_obstacles < 0 || r.max_obstacles > 64 || r.min_obstacles > r.max_obstacles) {
+    random_error("obstacles", range_text(r.min_obstacles, r.max_obstacles),
+                 "a count range [min, max] with 0 <= min <= max <= 64");
+  }
+  if (!(std::isfinite(r.min_obstacle_radius) && std::isfinite(r.max_obstacle_radius) &&
+        r.min_obstacle_radius > 0.0 && r.min_obstacle_radius <= r.max_obstacle_radius)) {
+    random_error("obstacle_radius", range_text(r.min_obstacle_radius, r.max_obstacle_radius),
+                 "a radius range [min, max] in metres with 0 < min <= max");
+  }
+  require(std::isfinite(r.wall_margin) &&
+              r.wall_margin > config.agents.radius + config.danger.wall_contact_margin,
+          context, "wall_margin", r.wall_margin,
+          "> agents.radius + danger.wall_contact_margin (a start must not touch a wall)");
+  require(r.wall_margin < h, context, "wall_margin", r.wall_margin, "< arena.half_size");
+  require_non_negative(context, "obstacle_gap", r.obstacle_gap);
+  require_non_negative(context, "clearance_margin", r.clearance_margin);
+  require_int_in_range(context, "max_tries", r.max_tries, 1, 1000000);
+  if (r.layouts.empty()) {
+    throw ConfigError("arena.random.layouts = []: must name at least one of circle, pairs, swap");
+  }
+  const double half = h - r.wall_margin;  // the placement square of pairs/swap points
+  if (r.max_obstacles > 0 && !(r.max_obstacle_radius < half)) {
+    random_error("obstacle_radius", range_text(r.min_obstacle_radius, r.max_obstacle_radius),
+                 "such that a cylinder of the largest radius fits inside the walls with "
+                 "arena.random.wall_margin (max < arena.half_size - wall_margin = " +
+                     std::to_string(half) + " m)");
+  }
+  const bool points = std::any_of(r.layouts.begin(), r.layouts.end(),
+                                  [](StartLayout l) { return l != StartLayout::kCircle; });
+  const double area = 4.0 * half * half;
+  if (points) {
+    require(std::isfinite(r.min_start_goal_distance) && r.min_start_goal_distance > 0.0 &&
+                r.min_start_goal_distance <= 2.0 * half,
+            context, "min_start_goal_distance", r.min_start_goal_distance,
+            "in (0, 2 (arena.half_size - wall_margin)] metres (the side of the placement square)");
+    // Random sequential packing of discs jams at about 55% of the area: 2N
+    // points each owning a disc of diameter agent_distance + margin must stay
+    // well below it.
+    const double spacing = config.danger.agent_distance + r.clearance_margin;
+    const double covered = 2.0 * config.agents.num_agents * std::numbers::pi * 0.25 * spacing * spacing;
+    require(covered <= 0.4 * area, "agents", "num_agents", config.agents.num_agents,
+            "small enough that the pairs/swap starts and goals fit the placement square "
+            "(2 N discs of diameter danger.agent_distance + arena.random.clearance_margin cover at "
+            "most 40% of it)");
+  }
+  const double owned = r.max_obstacle_radius + 0.5 * r.obstacle_gap;
+  const double cylinders = r.max_obstacles * std::numbers::pi * owned * owned;
+  if (cylinders > 0.4 * area) {
+    random_error("obstacles", range_text(r.min_obstacles, r.max_obstacles),
+                 "few enough that the largest cylinders (each with half of obstacle_gap around "
+                 "it) cover at most 40% of the placement square");
+  }
+  // The packing bounds are necessary, not sufficient: draw a few arenas and
+  // refuse ranges that already need a fallback there.
+  for (int k = 0; k < kTrialDraws; ++k) {
+    Rng rng(derive_seed(kTrialSeedBase, static_cast<std::uint64_t>(k)));
+    const RandomLayout layout = draw_random_layout(config, rng);
+    if (layout.fell_back_to_circle) {
+      random_error("min_start_goal_distance", std::to_string(r.min_start_goal_distance),
+                   "small enough (with agents.num_agents and wall_margin) that pairs/swap starts "
+                   "and goals can be placed: a trial draw found no place in max_tries attempts");
+    }
+    if (static_cast<int>(layout.obstacles.size()) < layout.drawn_obstacles) {
+      random_error("obstacles", range_text(r.min_obstacles, r.max_obstacles),
+                   "few enough (with obstacle_radius, obstacle_gap, clearance_margin) to be placed: "
+                   "a trial draw placed only " + std::to_string(layout.obstacles.size()) + " of " +
+                       std::to_string(layout.drawn_obstacles) + " cylinders in max_tries draws each");
+    }
+  }
 }
 
 }  // namespace
@@ -140,6 +253,8 @@ void ScenarioConfig::validate() const {
             "arena.obstacles[" + std::to_string(k) + "]", "radius", o.radius,
             "such that the cylinder lies inside the walls");
   }
+  // Last: the trial draws need every other field valid.
+  if (arena.random.enabled) validate_random_arena(*this);
 }
 
 namespace {
@@ -166,6 +281,47 @@ void read_obstacles(FieldReader& parent, std::vector<Obstacle>& obstacles) {
   }
 }
 
+// Reads `key: [min, max]` into lo and hi (left as they are when absent).
+template <typename T>
+void read_range(FieldReader& reader, const std::string& key, T& lo, T& hi) {
+  if (!reader.has(key)) {
+    reader.raw(key);
+    return;
+  }
+  std::vector<T> range;
+  reader.read(key, range);
+  if (range.size() != 2) {
+    throw ConfigError(reader.context() + "." + key + ": expected a list [min, max] of 2 values, got " +
+                      std::to_string(range.size()));
+  }
+  lo = range[0];
+  hi = range[1];
+}
+
+void read_random_arena(FieldReader& arena, RandomArenaConfig& random) {
+  FieldReader reader = arena.child("random");
+  reader.read("enabled", random.enabled);
+  read_range(reader, "obstacles", random.min_obstacles, random.max_obstacles);
+  read_range(reader, "obstacle_radius", random.min_obstacle_radius, random.max_obstacle_radius);
+  reader.read("wall_margin", random.wall_margin);
+  reader.read("obstacle_gap", random.obstacle_gap);
+  reader.read("clearance_margin", random.clearance_margin);
+  if (reader.has("layouts")) {
+    std::vector<std::string> names;
+    reader.read("layouts", names);
+    random.layouts.clear();
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      random.layouts.push_back(parse_start_layout(
+          names[k], reader.context() + ".layouts[" + std::to_string(k) + "]"));
+    }
+  } else {
+    reader.raw("layouts");
+  }
+  reader.read("min_start_goal_distance", random.min_start_goal_distance);
+  reader.read("max_tries", random.max_tries);
+  reader.finish();
+}
+
 }  // namespace
 
 ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::string& context) {
@@ -175,6 +331,7 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   FieldReader arena = root.child("arena");
   arena.read("half_size", config.arena.half_size);
   read_obstacles(arena, config.arena.obstacles);
+  read_random_arena(arena, config.arena.random);
   arena.finish();
 
   FieldReader agents = root.child("agents");

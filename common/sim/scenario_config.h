@@ -32,11 +32,86 @@ ArrivalMode parse_arrival_mode(const std::string& text, const std::string& field
 /// pinwheel around it, all 0.10 m radius, clear of the 0.85 m start circle.
 std::vector<Obstacle> default_obstacle_layout();
 
+/// How an episode of a random arena places its starts and goals
+/// (RandomArenaConfig::layouts). Pairs and swap points lie in the placement
+/// square |x|, |y| <= half_size - wall_margin.
+enum class StartLayout {
+  /// Today's circle crossing: starts on starts.circle_radius, goals antipodal,
+  /// with starts.jitter as configured (the same draws as the fixed arena).
+  kCircle,
+  /// Every agent its own start and goal, uniform in the placement square, at
+  /// least min_start_goal_distance apart.
+  kPairs,
+  /// Agents 2k and 2k+1 exchange positions: two points uniform in the
+  /// placement square, at least min_start_goal_distance apart, one agent's
+  /// start is the other's goal (a head-on swap). With an odd number of agents
+  /// the last one gets a pairs-style start and goal.
+  kSwap,
+};
+
+/// "circle" / "pairs" / "swap".
+const char* to_string(StartLayout layout);
+/// Parses "circle" / "pairs" / "swap"; throws ConfigError naming `field` otherwise.
+StartLayout parse_start_layout(const std::string& text, const std::string& field);
+
+/// Per-episode random arenas (arena.random; off by default: the fixed
+/// arena.obstacles and the circle crossing, bit-identical to before it
+/// existed). When enabled, every reset(seed) draws from the seed alone: the
+/// layout kind (uniform over `layouts`), then the starts and goals, then the
+/// number of cylinders (uniform in [min_obstacles, max_obstacles]) and each
+/// cylinder's radius (uniform in [min_obstacle_radius, max_obstacle_radius])
+/// and centre, by rejection sampling; arena.obstacles is not used.
+///
+/// Constraints (every distance between centres, metres; c = clearance_margin):
+/// - starts pairwise > danger.agent_distance + c apart, goals too (a swap's
+///   two points are both a start and a goal);
+/// - a cylinder of radius r is more than max(danger.obstacle_danger_distance(r),
+///   r + agents.radius) + c from every start and goal (measured to the jittered
+///   positions, so the circle's jitter is included), its surface at least
+///   obstacle_gap from every other cylinder's and at least wall_margin from
+///   the walls;
+/// - pairs/swap starts and goals at least wall_margin from the walls.
+/// Bounded tries, never a loop: a start/goal set is drawn point by point, each
+/// point up to max_tries draws; a set that fails is redrawn whole, up to
+/// max_tries times, after which the episode deterministically falls back to
+/// the circle layout. A cylinder that finds no place in max_tries draws is
+/// left out (the episode has fewer cylinders). validate() rejects ranges that
+/// cannot fit (packing bounds), so with valid configs neither fallback is
+/// expected; RandomLayout reports both.
+struct RandomArenaConfig {
+  /// Draw a new arena every episode.
+  bool enabled = false;
+  /// Number of cylinders per episode, inclusive range, in [0, 64].
+  int min_obstacles = 5;
+  int max_obstacles = 7;
+  /// Cylinder radius, metres, inclusive range, positive.
+  double min_obstacle_radius = 0.06;
+  double max_obstacle_radius = 0.14;
+  /// Starts, goals (pairs, swap) and cylinder surfaces keep at least this
+  /// from the walls, metres; > agents.radius + danger.wall_contact_margin.
+  double wall_margin = 0.15;
+  /// Smallest gap between two cylinder surfaces, metres, >= 0 (0.12 leaves a
+  /// robot room to pass between them outside both danger distances).
+  double obstacle_gap = 0.12;
+  /// Added to every clearance above, metres, >= 0.
+  double clearance_margin = 0.02;
+  /// Start and goal layouts drawn from, uniformly per episode; not empty.
+  std::vector<StartLayout> layouts = {StartLayout::kCircle};
+  /// Pairs and swap: smallest start-goal distance, metres, > 0 and at most
+  /// the side of the placement square, 2 (half_size - wall_margin).
+  double min_start_goal_distance = 1.0;
+  /// Rejection-sampling bound (see above), in [1, 1000000].
+  int max_tries = 1000;
+};
+
 struct ArenaConfig {
   /// Half the side of the square arena, metres: walls at x, y = +-half_size.
   double half_size = 1.0;
-  /// Static cylinders (centre and radius in metres).
+  /// Static cylinders (centre and radius in metres); the arena of every
+  /// episode unless random.enabled.
   std::vector<Obstacle> obstacles = default_obstacle_layout();
+  /// Per-episode random cylinders and start/goal layouts; off by default.
+  RandomArenaConfig random;
 };
 
 struct AgentConfig {

@@ -10,6 +10,19 @@ arena:
     - {x: -0.45, y: -0.20, radius: 0.10}
     - {x: 0.20,  y: -0.45, radius: 0.10}
     - {x: -0.20, y: 0.45,  radius: 0.10}
+  random:                   # a new random arena every episode (off: the obstacles above, circle crossing)
+    enabled: false          # true: every reset(seed) draws cylinders, starts and goals from the seed;
+                            # the obstacles list above is then not used
+    obstacles: [5, 7]       # cylinders per episode, [min, max] inclusive, in [0, 64]
+    obstacle_radius: [0.06, 0.14]  # m; each cylinder's radius, uniform in [min, max]
+    wall_margin: 0.15       # m; pairs/swap starts and goals, and cylinder surfaces, keep this from the walls
+    obstacle_gap: 0.12      # m; smallest gap between two cylinder surfaces
+    clearance_margin: 0.02  # m; starts (and goals) pairwise > danger.agent_distance + this; a cylinder of
+                            # radius r > max(its danger distance, r + agents.radius) + this from every start/goal
+    layouts: [circle]       # drawn uniformly per episode: circle = the start circle below (its jitter),
+                            # pairs = each robot a start and a goal anywhere, swap = robots 2k, 2k+1 swap places
+    min_start_goal_distance: 1.0  # m; pairs and swap
+    max_tries: 1000         # rejection-sampling bound per point / cylinder and per start-goal set
 
 agents:
   num_agents: 10            # N robots, in [1, 64]; must fit on the start circle

@@ -9,3 +9,5 @@ mact_add_test(NAME sim_metrics_test SOURCES metrics_test.cpp
   LIBS mact::sim LABEL unit TIMEOUT 60)
 mact_add_test(NAME sim_arena_test SOURCES arena_test.cpp
   LIBS mact::sim LABEL unit TIMEOUT 120)
+mact_add_test(NAME sim_layout_test SOURCES layout_test.cpp
+  LIBS mact::sim LABEL unit TIMEOUT 60)
