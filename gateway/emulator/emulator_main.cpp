@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
                "Stops on SIGINT/SIGTERM (exit code 0)."};
   std::string config_path = "deploy/configs/lab_emulator.yaml";
   int robots = -1;
-  std::int64_t seed = -1;
+  std::uint64_t seed = 0;
   std::int64_t domain = -1;
   std::int64_t tcp_base_port = -1;
   std::string mocap_output;
@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
   bool stop_on_link_loss = false;
   app.add_option("-c,--config", config_path, "lab emulator YAML")->capture_default_str();
   app.add_option("--robots", robots, "override: robots N (e.g. 5 or 8; the scenario's N by default)");
-  app.add_option("--seed", seed, "override: seed of the starts, goals and mocap noise");
+  // Unsigned: evaluation seeds (actor/evaluation.h) are above INT64_MAX.
+  CLI::Option* seed_option =
+      app.add_option("--seed", seed, "override: seed of the starts, goals and mocap noise (any uint64)");
   app.add_option("--domain", domain, "override: DDS domain id");
   app.add_option("--tcp-base-port", tcp_base_port, "override: robot i listens on 127.0.0.1:(P + i); 0: any free port");
   app.add_option("--mocap-output", mocap_output, "override: mact | ros2 | both");
@@ -54,7 +56,7 @@ int main(int argc, char** argv) {
       if (robots == 0) throw mact::common::ConfigError("--robots = 0: must be >= 1");
       config.robots = robots;
     }
-    if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
+    if (seed_option->count() > 0) config.seed = seed;
     if (domain >= 0) config.domain = static_cast<std::uint32_t>(domain);
     if (tcp_base_port >= 0) config.tcp_base_port = static_cast<int>(tcp_base_port);
     if (!mocap_output.empty()) config.mocap_output = mact::gateway::parse_mocap_output(mocap_output, "--mocap-output");
