@@ -114,6 +114,8 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
     const mact::common::ScenarioConfig scenario = mact::common::load_scenario_config(path);
     mact::actor::ScenarioEvaluation evaluation;
     evaluation.scenario = scenario_name(path);
+    std::printf("scenario %s = %s: %s\n", evaluation.scenario.c_str(), path.c_str(),
+                mact::common::describe_arena(scenario).c_str());
     evaluation.num_agents = scenario.agents.num_agents;
     for (std::size_t i = 0; i < specs.size(); ++i) {
       const PolicySpec& spec = specs[i];

@@ -50,6 +50,23 @@ std::vector<Obstacle> default_obstacle_layout() {
   };
 }
 
+std::string describe_arena(const ScenarioConfig& config) {
+  std::ostringstream text;
+  const char* jitter = config.starts.jitter ? " (jitter)" : " (no jitter)";
+  const RandomArenaConfig& r = config.arena.random;
+  if (!r.enabled) {
+    text << "fixed arena: " << config.arena.obstacles.size() << " cylinders, circle crossing" << jitter;
+    return text.str();
+  }
+  text << "random arenas: " << r.min_obstacles << "-" << r.max_obstacles << " cylinders of "
+       << r.min_obstacle_radius << "-" << r.max_obstacle_radius << " m, layouts ";
+  for (std::size_t k = 0; k < r.layouts.size(); ++k) {
+    text << (k > 0 ? "+" : "") << to_string(r.layouts[k]);
+  }
+  text << jitter;
+  return text.str();
+}
+
 int ScenarioConfig::min_steps_for(double distance) const {
   return static_cast<int>(std::ceil(distance / (agents.v_max * episode.dt)));
 }

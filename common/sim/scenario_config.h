@@ -244,6 +244,11 @@ struct ScenarioConfig {
   void validate() const;
 };
 
+/// One line naming the arena of a scenario, for logs and result files, e.g.
+/// "fixed arena: 5 cylinders, circle crossing (jitter)" or "random arenas:
+/// 5-7 cylinders of 0.06-0.14 m, layouts pairs+swap".
+std::string describe_arena(const ScenarioConfig& config);
+
 /// Reads a scenario YAML strictly: missing keys keep defaults, unknown keys
 /// and unreadable values throw ConfigError naming the file and field. Validates.
 ScenarioConfig load_scenario_config(const std::string& path);

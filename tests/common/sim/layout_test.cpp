@@ -325,6 +325,10 @@ TEST(LayoutTest, ShippedRandomScenariosLoad) {
   for (const char* path : {"deploy/configs/scenario_10.yaml", "deploy/configs/scenario_5.yaml"}) {
     EXPECT_FALSE(load_scenario_config(path).arena.random.enabled) << path;
   }
+  EXPECT_EQ(describe_arena(heldout),
+            "random arenas: 5-7 cylinders of 0.06-0.14 m, layouts pairs+swap (no jitter)");
+  EXPECT_EQ(describe_arena(load_scenario_config("deploy/configs/scenario_10.yaml")),
+            "fixed arena: 5 cylinders, circle crossing (jitter)");
 }
 
 }  // namespace
