@@ -38,7 +38,7 @@ sed "s/^  num_agents: [0-9]*/  num_agents: $n/" deploy/configs/scenario_10.yaml 
 emulator_config="$out/lab_emulator.yaml"
 sed -e "s|^scenario: .*|scenario: $scenario|" -e "s/^start_jitter: false/start_jitter: true/" \
   deploy/configs/lab_emulator.yaml > "$emulator_config"
-seed_base=16690961620616871936  # actor/evaluation.h kEvaluationSeedBase (0xE7A1000000000000)
+seed_base=0xE7A1000000000000  # actor/evaluation.h kEvaluationSeedBase
 
 csv="$out/lab_$n.csv"
 echo "policy,episode,seed,success,arrived,robots,danger_steps,steps_before_arrival,collisions,seconds" > "$csv"
@@ -51,7 +51,7 @@ trap cleanup EXIT
 for spec in "${policies[@]}"; do
   name=${spec%%=*}
   for ((e = 0; e < episodes; e++)); do
-    seed=$(python3 -c "print($seed_base + $e)")
+    seed=$(python3 -c "print($seed_base + $e)")  # the simulator's evaluation seed e
     run="$out/runs/${name}_$e"
     rm -rf "$run"; mkdir -p "$run"
     "$BUILD_DIR/gateway/emulator/mact_lab_emulator" -c "$emulator_config" --robots "$n" --seed "$seed" \
