@@ -58,14 +58,6 @@ ActorServiceConfig load_actor_config(const std::string& path) {
   return config;
 }
 
-std::uint32_t clock_incarnation() {
-  constexpr std::int64_t k20260101 = 1767225600;  // seconds since the Unix epoch
-  const auto tenths = std::chrono::duration_cast<std::chrono::milliseconds>(
-                          std::chrono::system_clock::now().time_since_epoch())
-                          .count() / 100 - k20260101 * 10;
-  return static_cast<std::uint32_t>(tenths > 0 ? tenths : 1);
-}
-
 ActorService::ActorService(const ActorServiceConfig& config) : config_(config) { config_.validate(); }
 ActorService::~ActorService() = default;
 

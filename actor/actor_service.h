@@ -20,6 +20,7 @@
 
 #include "actor/rollout.h"
 #include "common/dds/service_config.h"
+#include "common/replay/incarnation.h"
 #include "common/sim/scenario_config.h"
 
 namespace mact::actor {
@@ -45,9 +46,8 @@ struct ActorServiceConfig {
 /// allowed, unknown keys throw ConfigError naming them.
 ActorServiceConfig load_actor_config(const std::string& path);
 
-/// A unique incarnation from the wall clock: tenths of a second since
-/// 2026-01-01 (restarts are slower than that).
-std::uint32_t clock_incarnation();
+/// A unique incarnation from the wall clock (common/replay/incarnation.h).
+using common::clock_incarnation;
 
 struct ActorCounters {
   std::int64_t env_steps = 0;
