@@ -1,10 +1,12 @@
 # mact::gateway: mocap poses -> observations -> policy -> wheel commands for
-# E-puck2 robots, with the safety layer (all logic, testable without DDS).
+# E-puck2 robots, with the safety layer, and the robots' transitions as
+# TransitionChunks (all logic, testable without DDS).
 add_library(mact_gateway
   epuck_link.cpp
   epuck_protocol.cpp
   gateway_config.cpp
   gateway_core.cpp
+  lab_transitions.cpp
   mocap_frame.cpp
   safety.cpp
   velocity_estimator.cpp

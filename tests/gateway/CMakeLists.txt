@@ -5,6 +5,8 @@ mact_add_test(NAME epuck_protocol_test SOURCES epuck_protocol_test.cpp
   LIBS mact::gateway LABEL unit TIMEOUT 60)
 mact_add_test(NAME gateway_core_test SOURCES gateway_core_test.cpp
   LIBS mact::gateway LABEL unit TIMEOUT 60)
+mact_add_test(NAME lab_transitions_test SOURCES lab_transitions_test.cpp
+  LIBS mact::gateway mact::replay LABEL unit TIMEOUT 60)
 mact_add_test(NAME mocap_frame_test SOURCES mocap_frame_test.cpp
   LIBS mact::gateway LABEL unit TIMEOUT 60)
 mact_add_test(NAME safety_test SOURCES safety_test.cpp
