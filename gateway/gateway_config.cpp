@@ -116,6 +116,7 @@ void GatewayConfig::validate() const {
   outputs.epuck.validate(context + ".outputs.epuck");
   outputs.link.validate(context + ".outputs.link");
   safety.validate(context + ".safety");
+  transitions.validate(context + ".transitions");
   if (!(control_period >= 0.0 && control_period <= 1.0)) {
     throw common::ConfigError(context + ".control_period = " + std::to_string(control_period) +
                               ": must be in [0, 1] s (0: the scenario's dt)");
@@ -189,6 +190,19 @@ GatewayConfig load_gateway_config(const std::string& path) {
     s.read("geofence_half_size", config.safety.geofence_half_size);
     s.read("arrival_radius", config.safety.arrival_radius);
     s.finish();
+  }
+  {
+    common::FieldReader t = r.child("transitions");
+    t.read("publish", config.transitions.publish);
+    // Read wide, so a negative or too large id is named, not wrapped.
+    std::int64_t actor_id = config.transitions.actor_id;
+    t.read("actor_id", actor_id);
+    common::require(actor_id >= 1 && actor_id <= 0xffffffffLL, t.context(), "actor_id",
+                    static_cast<double>(actor_id), "in [1, 4294967295] (pick one no simulated actor uses)");
+    config.transitions.actor_id = static_cast<std::uint32_t>(actor_id);
+    t.read("chunk_length", config.transitions.chunk_length);
+    t.finish();
+    config.transitions.validate(t.context());
   }
   r.read("control_period", config.control_period);
   r.read("domain", config.domain);

@@ -3,7 +3,8 @@
 /// documented there): the lab's scenario (robot physics, observation spec,
 /// arena walls and the obstacle map), the robots (mocap body, goal, Wi-Fi
 /// address), where poses come from and in which frame, which policy drives,
-/// the outputs and the safety limits.
+/// the outputs, the safety limits and whether the robots' transitions feed a
+/// learner (transitions, lab_transitions.h).
 ///
 ///   GatewayConfig config = load_gateway_config("deploy/configs/gateway.yaml");
 ///   if (!robots_file.empty()) config.robots = load_robots_file(robots_file);
@@ -17,6 +18,7 @@
 #include "common/sim/types.h"
 #include "gateway/epuck_link.h"
 #include "gateway/epuck_protocol.h"
+#include "gateway/lab_transitions.h"
 #include "gateway/mocap_frame.h"
 #include "gateway/safety.h"
 #include "gateway/velocity_estimator.h"
@@ -76,6 +78,8 @@ struct GatewayConfig {
   MocapConfig mocap;
   OutputsConfig outputs;
   SafetyConfig safety;
+  /// The robots' transitions on mact/transitions (off by default).
+  LabTransitionsConfig transitions;
   /// Seconds between control steps; 0 = the scenario's dt (the policy's training step).
   double control_period = 0.0;
   std::uint32_t domain = 0;
@@ -86,7 +90,8 @@ struct GatewayConfig {
   /// control_period, or the scenario's dt when it is 0.
   double period() const { return control_period > 0.0 ? control_period : scenario.episode.dt; }
   /// Throws ConfigError naming the field: robots (1..64, unique ids and bodies,
-  /// goals inside the walls, tcp addresses "a.b.c.d:port"), every section.
+  /// goals inside the walls, tcp addresses "a.b.c.d:port"), every section
+  /// (transitions: actor_id >= 1, chunk_length in [1, 10000]).
   void validate() const;
 };
 

@@ -15,7 +15,8 @@ GatewayCore::GatewayCore(const GatewayConfig& config)
   const std::size_t n = robots_.size();
   neighbours_.reserve(n);
   acting_.reserve(n);
-  known_index_.resize(n);
+  known_index_.assign(n, -1);
+  obs_row_.assign(n, -1);
   commands_.resize(n);
   obs_.resize(static_cast<Eigen::Index>(n), spec_.dim());
   actions_.resize(static_cast<Eigen::Index>(n), 2);
@@ -94,6 +95,7 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
   std::vector<int>& known_index = known_index_;
   for (int i = 0; i < n; ++i) {
     known_index[static_cast<std::size_t>(i)] = -1;
+    obs_row_[static_cast<std::size_t>(i)] = -1;
     const Robot& r = robots_[static_cast<std::size_t>(i)];
     std::optional<common::AgentKinematics> k = r.estimator.estimate();
     if (!k) continue;
@@ -108,6 +110,7 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
     for (std::size_t a = 0; a < acting.size(); ++a) {
       const int i = acting[a];
       const int known = known_index[static_cast<std::size_t>(i)];
+      obs_row_[static_cast<std::size_t>(i)] = static_cast<int>(a);
       common::ObservationInput input;
       input.self = neighbours_[static_cast<std::size_t>(known)].kinematics;
       input.goal = config_.robots[static_cast<std::size_t>(i)].goal;
@@ -159,8 +162,35 @@ const std::vector<RobotCommand>& GatewayCore::stop_all() {
     c.reasons = kStopShutdown;
     c.policy_version = policy_version_;
     c.step = counters_.steps;
+    obs_row_[static_cast<std::size_t>(i)] = -1;
   }
   return commands_;
+}
+
+std::span<const float> GatewayCore::observation(int robot) const {
+  const int row = obs_row_[static_cast<std::size_t>(robot)];
+  if (row < 0) return {};
+  return {obs_.row(row).data(), static_cast<std::size_t>(spec_.dim())};
+}
+
+void GatewayCore::lab_steps(std::vector<LabRobotStep>& out) const {
+  out.resize(robots_.size());
+  for (int i = 0; i < num_robots(); ++i) {
+    LabRobotStep& s = out[static_cast<std::size_t>(i)];
+    const RobotCommand& c = commands_[static_cast<std::size_t>(i)];
+    s.obs = observation(i);
+    // The position step() used: known_index_ and neighbours_ are still this step's.
+    const int known = known_index_[static_cast<std::size_t>(i)];
+    s.has_position = known >= 0;
+    if (s.has_position) {
+      const common::AgentKinematics& k = neighbours_[static_cast<std::size_t>(known)].kinematics;
+      s.position = {k.x, k.y};
+    }
+    s.goal = config_.robots[static_cast<std::size_t>(i)].goal;
+    s.reasons = c.reasons;
+    s.speeds = c.speeds;
+    s.policy_version = c.policy_version;
+  }
 }
 
 }  // namespace mact::gateway

@@ -10,6 +10,7 @@
 ///   core.on_pose(robot, capture_time, x, y, yaw, received);   // as poses arrive
 ///   for (const RobotCommand& c : core.step(now)) send(c);     // every control period
 ///   for (const RobotCommand& c : core.stop_all(now)) send(c); // at exit
+///   core.lab_steps(steps);  lab_transitions.record(steps);   // after a step, when recording
 ///
 /// A policy is swapped between steps (set_policy), never during one; one
 /// whose observation-spec hash differs from the lab's is refused and the
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,7 @@
 #include "common/sim/observation.h"
 #include "common/sim/wheels.h"
 #include "gateway/gateway_config.h"
+#include "gateway/lab_transitions.h"
 #include "gateway/safety.h"
 #include "gateway/velocity_estimator.h"
 
@@ -80,6 +83,15 @@ class GatewayCore {
   const std::vector<RobotCommand>& stop_all();
   /// The commands of the last step() or stop_all().
   const std::vector<RobotCommand>& last_commands() const { return commands_; }
+  /// The observation row (obs_spec().dim() floats) the last step() fed the
+  /// policy for `robot`; empty when it built none (no fresh pose, no policy)
+  /// and after stop_all(). Valid until the next step().
+  std::span<const float> observation(int robot) const;
+  /// What LabTransitions::record() needs of the last step() (or stop_all()),
+  /// one entry per robot: its observation row, the position the step used
+  /// (the estimate; where last seen when stale), goal, stop reasons, the
+  /// speeds sent and the policy version. `out` is resized to num_robots().
+  void lab_steps(std::vector<LabRobotStep>& out) const;
 
   /// The arena-frame kinematics estimated for a robot (nullopt: no pose yet).
   std::optional<common::AgentKinematics> kinematics(int robot) const;
@@ -108,6 +120,7 @@ class GatewayCore {
   std::vector<common::NeighbourState> neighbours_;
   std::vector<int> acting_;
   std::vector<int> known_index_;  // robot -> index in neighbours_ (-1: no pose yet)
+  std::vector<int> obs_row_;      // robot -> row of obs_ in the last step (-1: none)
   common::RowMatrix obs_;
   common::RowMatrix actions_;
   std::vector<RobotCommand> commands_;

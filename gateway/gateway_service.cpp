@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -19,14 +20,17 @@
 #include "common/dds/topics.h"
 #include "common/nn/gaussian_policy.h"
 #include "common/policy/policy_factory.h"
+#include "common/replay/incarnation.h"
 #include "common/util/config_error.h"
 #include "gateway/epuck_link.h"
 #include "gateway/epuck_protocol.h"
 #include "gateway/gateway_core.h"
+#include "gateway/lab_transitions.h"
 #include "idl/estopPubSubTypes.h"
 #include "idl/mocapPubSubTypes.h"
 #include "idl/policyPubSubTypes.h"
 #include "idl/ros2_geometry_msgsPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
 #include "idl/wheel_cmdPubSubTypes.h"
 
 namespace mact::gateway {
@@ -37,6 +41,12 @@ namespace fdds = eprosima::fastdds::dds;
 using Clock = std::chrono::steady_clock;
 using PoseStampedType = geometry_msgs::msg::dds_::PoseStamped_PubSubType;
 using TwistType = geometry_msgs::msg::dds_::Twist_PubSubType;
+
+// Transition chunks held while no learner is matched or its history is full
+// (a write never waits: max_blocking_time 0); beyond this the oldest is
+// dropped, never the control loop stalled. 128 chunks of 50 steps are ~1.5 MB,
+// 2.5 min of 8 robots' transitions at 31 steps/s.
+constexpr std::size_t kMaxPendingChunks = 128;
 
 double seconds_since(Clock::time_point origin, Clock::time_point t) {
   return std::chrono::duration<double>(t - origin).count();
@@ -133,6 +143,15 @@ void GatewayService::run() {
           participant, dds::ros2_topic_name("", core.robot(i).body + "/cmd_vel"), dds::kWheelCmdQos.writer));
     }
   }
+  // The robots' transitions (transitions.publish): one actor on mact/transitions.
+  std::unique_ptr<LabTransitions> lab;
+  std::unique_ptr<dds::Writer<mact::msg::TransitionChunkPubSubType>> chunk_writer;
+  if (config_.transitions.publish) {
+    lab = std::make_unique<LabTransitions>(config_.transitions, common::clock_incarnation(), config_.scenario,
+                                           config_.safety.arrival_radius, core.obs_spec().dim(), n);
+    chunk_writer = std::make_unique<dds::Writer<mact::msg::TransitionChunkPubSubType>>(
+        participant, dds::topic_name(prefix, dds::kTransitionsTopic), dds::kTransitionsQos.writer);
+  }
   std::vector<std::unique_ptr<EpuckLink>> links(static_cast<std::size_t>(n));
   if (config_.outputs.tcp) {
     for (int i = 0; i < n; ++i) {
@@ -153,6 +172,12 @@ void GatewayService::run() {
                                                         : "rt/" + config_.mocap.ros2_prefix + "/<body>/pose",
                period * 1e3, wheel_writer ? " wheel_cmd" : "", cmd_vel_writers.empty() ? "" : " cmd_vel",
                config_.outputs.tcp ? " tcp" : "", config_.domain);
+  if (lab) {
+    spdlog::info("gateway: publishing the robots' transitions on {} as actor {} (incarnation {}), chunks of up to "
+                 "{} steps, with the policy's version (0 for a pinned file)",
+                 dds::topic_name(prefix, dds::kTransitionsTopic), config_.transitions.actor_id, lab->incarnation(),
+                 config_.transitions.chunk_length);
+  }
 
   mact::msg::MocapPose pose_msg;
   geometry_msgs::msg::dds_::PoseStamped_ ros2_pose;
@@ -196,6 +221,39 @@ void GatewayService::run() {
         }
       }
     }
+  };
+
+  // Chunks wait here for a matched learner (volatile: written before, they
+  // would reach no one) or room in the writer's history.
+  std::deque<mact::msg::TransitionChunk> pending;
+  std::vector<LabRobotStep> lab_steps;
+  auto flush_chunks = [&] {
+    while (!pending.empty() && chunk_writer->matched_readers() > 0 && chunk_writer->write(pending.front())) {
+      ++counters_.chunks_published;
+      pending.pop_front();
+    }
+  };
+  auto queue_ready = [&] {
+    for (const common::TransitionChunk& chunk : lab->ready()) {
+      if (pending.size() >= kMaxPendingChunks) {
+        pending.pop_front();
+        if (counters_.chunks_dropped++ == 0) {
+          spdlog::warn("gateway: no learner takes the robots' transitions ({} chunks held): dropping the oldest",
+                       kMaxPendingChunks);
+        }
+      }
+      pending.emplace_back();
+      dds::to_msg(chunk, pending.back());
+    }
+    lab->clear_ready();
+    flush_chunks();
+  };
+  // After every control step: the step's transitions, then what the writer takes now.
+  auto record_transitions = [&] {
+    if (!lab) return;
+    core.lab_steps(lab_steps);
+    lab->record(lab_steps);
+    queue_ready();
   };
 
   auto take_policies = [&] {
@@ -287,6 +345,7 @@ void GatewayService::run() {
       // Not at the next step: now (an extra step, numbered as any other).
       send(core.step(now_s()), false);
       ++counters_.steps;
+      record_transitions();
     }
     const std::optional<double> pose_received = take_poses();
     const double t = now_s();
@@ -295,6 +354,7 @@ void GatewayService::run() {
     send(core.step(t), false);
     ++counters_.steps;
     if (pose_received) counters_.latency_ms.push_back((now_s() - *pose_received) * 1e3);
+    record_transitions();
     next_step += period;
     if (next_step < t) next_step = t + period;  // fell behind: do not burst
     if (t >= next_status) {
@@ -315,6 +375,11 @@ void GatewayService::run() {
       spdlog::info("gateway: step {}, policy {} v{}, {} of {} moving{}{}; pose-in to command-out p50 {:.2f} ms, "
                    "p99 {:.2f} ms", core.counters().steps, core.policy_name(), core.policy_version(), moving, n,
                    stopped.empty() ? "" : ", stopped:", stopped, percentile(recent, 50), percentile(recent, 99));
+      if (lab) {
+        spdlog::info("gateway: transitions: {} chunks published, {} waiting, {} dropped; {} episodes, {} arrivals",
+                     counters_.chunks_published, pending.size(), counters_.chunks_dropped, lab->counters().episodes,
+                     lab->counters().arrivals);
+      }
     }
   }
 
@@ -322,6 +387,24 @@ void GatewayService::run() {
   send(core.stop_all(), true);
   if (wheel_writer) wheel_writer->wait_for_acknowledgments(std::chrono::milliseconds(500));
   for (auto& w : cmd_vel_writers) w->wait_for_acknowledgments(std::chrono::milliseconds(200));
+  if (lab) {
+    // Every open segment ends (truncated); hand what is left to a matched
+    // learner for at most 2 s, the robots already stopped.
+    lab->finish();
+    queue_ready();
+    const auto give_up = Clock::now() + std::chrono::seconds(2);
+    while (!pending.empty() && chunk_writer->matched_readers() > 0 && Clock::now() < give_up) {
+      flush_chunks();
+      if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    chunk_writer->wait_for_acknowledgments(std::chrono::seconds(2));
+    counters_.chunks_dropped += pending.size();
+    const LabTransitionsCounters& lc = lab->counters();
+    spdlog::info("gateway: transitions: {} chunks ({} steps) recorded, {} published, {} dropped; {} episodes, {} "
+                 "arrivals, {} ended by a stop, {} steps without an observed outcome",
+                 lc.chunks, lc.transitions, counters_.chunks_published, counters_.chunks_dropped, lc.episodes,
+                 lc.arrivals, lc.stops, lc.unknown_outcomes);
+  }
   spdlog::info("gateway: stopped every robot; done: {} control steps, {} policies applied, {} refused, pose-in to "
                "command-out p50 {:.3f} ms p99 {:.3f} ms over {} steps",
                counters_.steps, counters_.policies_applied, counters_.policies_refused,

@@ -5,7 +5,13 @@
 /// readers, so vrpn_mocap's best-effort writers match), mact/estop, and the
 /// policy the lab chose (a pinned file; mact/promoted_policy, promoted on
 /// purpose with mact_promote; or, explicitly, the live mact/policy).
-/// Out, by config: mact/wheel_cmd, ROS 2 rt/<body>/cmd_vel, E-puck2 Wi-Fi.
+/// Out, by config: mact/wheel_cmd, ROS 2 rt/<body>/cmd_vel, E-puck2 Wi-Fi;
+/// and, with transitions.publish, the robots' transitions on mact/transitions
+/// (LabTransitions, lab_transitions.h) as actor transitions.actor_id: never
+/// blocking the loop (a write that finds the learner's history full is
+/// retried at the next step; chunks wait, at most 128, while no learner is
+/// matched; beyond that the oldest are dropped, counted and logged), and
+/// handed over for up to 2 s at exit.
 ///
 /// The loop waits for mocap data; a control step runs on the first pose
 /// that arrives once the step is due (steps keep the control period on
@@ -28,6 +34,8 @@ struct GatewayServiceCounters {
   std::uint64_t steps = 0;
   std::uint64_t policies_applied = 0;
   std::uint64_t policies_refused = 0;
+  std::uint64_t chunks_published = 0;  ///< transition chunks written (transitions.publish)
+  std::uint64_t chunks_dropped = 0;    ///< transition chunks dropped: held too long, or left at exit
   /// Mocap pose received -> every output written, per data-driven step, ms.
   std::vector<double> latency_ms;
 };

@@ -56,6 +56,23 @@ safety:
   geofence_half_size: 0.97  # m; a robot whose centre leaves |x|, |y| <= this is stopped (latched)
   arrival_radius: 0.03      # m; an arrived robot stops and stays stopped (default: the scenario's)
 
+# The robots' own transitions on mact/transitions, so a lab run feeds a
+# learner like any actor (docs/LAB.md "Feeding the learner"). Each control
+# step a robot drives under the policy is one transition: the observation the
+# policy saw, the wheel speeds the safety layer let through (as an action),
+# eq. 5's reward from the mocap positions, the next step's observation.
+# Arrival is terminal (scenario episode.arrival_terminal); any other stop ends
+# the robot's episode truncated and the next one gets a new episode id. The
+# chunks carry the policy's version: 0 for a pinned file (the learner's
+# "random warm-up" version, always accepted unless it sets max_policy_lag),
+# the learner's own for policy.source live, and for promoted the version
+# mact_promote gave it (a promoted file's default is Unix seconds, which no
+# learner has published: it drops those chunks; promote with --version N).
+transitions:
+  publish: false            # off by default
+  actor_id: 1000            # chunks' actor_id, >= 1: pick one no simulated actor uses
+  chunk_length: 50          # steps per chunk at most, 1..10000 (a chunk also ends with its episode)
+
 control_period: 0           # s between control steps; 0 = the scenario's dt (0.032 s, as trained)
 domain: 0                   # DDS domain id
 topic_prefix: mact/

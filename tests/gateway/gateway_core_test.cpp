@@ -1,11 +1,14 @@
 #include "gateway/gateway_core.h"
 
 #include <cmath>
+#include <fstream>
 #include <memory>
 
 #include <gtest/gtest.h>
 
 #include "common/sim/observation.h"
+#include "common/util/config_error.h"
+#include "tests/common/process/process_test_util.h"
 
 namespace mact::gateway {
 namespace {
@@ -212,6 +215,102 @@ TEST(GatewayCoreTest, StopAllZeroesEveryRobot) {
     EXPECT_EQ(c.speeds, common::WheelSpeeds{});
     EXPECT_EQ(c.reasons, kStopShutdown);
   }
+}
+
+TEST(GatewayCoreTest, LabStepsHoldTheRowsThePolicySawAndWhatWasSent) {
+  GatewayConfig config = three_robots();
+  config.safety.max_wheel_acceleration = 1000.0;
+  GatewayCore core(config);
+  // Copies the observation batch it gets.
+  class Copy final : public common::Policy {
+   public:
+    std::string name() const override { return "copy"; }
+    std::uint64_t obs_spec_hash() const override { return 0; }
+    void act(const common::RowMatrix& obs, common::RowMatrix& actions) override {
+      last = obs;
+      actions.setConstant(obs.rows(), 2, 0.5f);
+    }
+    common::RowMatrix last;
+  };
+  auto copy = std::make_unique<Copy>();
+  Copy* seen = copy.get();
+  std::string why;
+  ASSERT_TRUE(core.set_policy(std::move(copy), 9, why)) << why;
+  std::vector<LabRobotStep> steps;
+  core.lab_steps(steps);
+  ASSERT_EQ(steps.size(), 3u);
+  for (const LabRobotStep& s : steps) {
+    EXPECT_TRUE(s.obs.empty()) << "no step yet";
+    EXPECT_FALSE(s.has_position);
+  }
+  feed(core, 0.0, 0.2, 0.0);
+  for (double t = 0.2; t < 0.4; t += 0.01) {  // robot 2's poses stop at 0.2 s
+    core.on_pose(0, t, -0.5, 0.0, 0.0, t);
+    core.on_pose(1, t, -0.5, 0.3, 0.0, t);
+  }
+  core.step(0.4);
+  core.lab_steps(steps);
+  ASSERT_EQ(seen->last.rows(), 2) << "robots 0 and 1 acted";
+  const int dim = core.obs_spec().dim();
+  for (int i = 0; i < 2; ++i) {
+    const LabRobotStep& s = steps[static_cast<std::size_t>(i)];
+    ASSERT_EQ(static_cast<int>(s.obs.size()), dim);
+    for (int j = 0; j < dim; ++j) EXPECT_EQ(s.obs[static_cast<std::size_t>(j)], seen->last(i, j)) << i << " " << j;
+    EXPECT_EQ(s.reasons, kStopNone);
+    EXPECT_DOUBLE_EQ(s.speeds.left, 0.5 * 0.14);
+    EXPECT_EQ(s.policy_version, 9u);
+    EXPECT_TRUE(s.has_position);
+  }
+  EXPECT_NEAR(steps[1].position.y, 0.3, 1e-9);
+  EXPECT_EQ(steps[1].goal.x, config.robots[1].goal.x);
+  EXPECT_EQ(steps[1].goal.y, config.robots[1].goal.y);
+  const LabRobotStep& stale = steps[2];
+  EXPECT_TRUE(stale.obs.empty()) << "no observation for a stale robot";
+  EXPECT_EQ(stale.reasons, kStopStalePose);
+  ASSERT_TRUE(stale.has_position) << "where it was last seen";
+  EXPECT_NEAR(stale.position.y, -0.3, 1e-9);
+  EXPECT_EQ(stale.speeds, common::WheelSpeeds{});
+  core.stop_all();
+  core.lab_steps(steps);
+  for (const LabRobotStep& s : steps) {
+    EXPECT_TRUE(s.obs.empty());
+    EXPECT_EQ(s.reasons, kStopShutdown);
+  }
+}
+
+// Loads a gateway YAML written into a fresh folder; "" or the ConfigError's message.
+std::string load_error(const std::string& text, GatewayConfig* out = nullptr) {
+  const process::testing::ScratchDir dir("mact_gateway_core_test");
+  const std::string path = dir.file("gateway.yaml");
+  std::ofstream(path) << text;
+  try {
+    const GatewayConfig config = load_gateway_config(path);
+    if (out) *out = config;
+  } catch (const common::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(GatewayCoreTest, TransitionsSectionIsReadStrictly) {
+  const GatewayConfig shipped = load_gateway_config("deploy/configs/gateway.yaml");
+  EXPECT_FALSE(shipped.transitions.publish) << "off unless asked for";
+  EXPECT_EQ(shipped.transitions.actor_id, 1000u);
+  EXPECT_EQ(shipped.transitions.chunk_length, 50);
+  const std::string base = "robots: [{id: 0, goal: [0.5, 0.0]}]\npolicy: {spec: go_to_goal}\n";
+  GatewayConfig c;
+  ASSERT_EQ(load_error(base + "transitions: {publish: true, actor_id: 4242, chunk_length: 20}\n", &c), "");
+  EXPECT_TRUE(c.transitions.publish);
+  EXPECT_EQ(c.transitions.actor_id, 4242u);
+  EXPECT_EQ(c.transitions.chunk_length, 20);
+  std::string e = load_error(base + "transitions: {publish: true, actorid: 3}\n");
+  EXPECT_NE(e.find("actorid"), std::string::npos) << e;
+  e = load_error(base + "transitions: {actor_id: 0}\n");
+  EXPECT_NE(e.find("transitions.actor_id"), std::string::npos) << e;
+  e = load_error(base + "transitions: {actor_id: -1}\n");
+  EXPECT_NE(e.find("transitions.actor_id"), std::string::npos) << e;
+  e = load_error(base + "transitions: {chunk_length: 0}\n");
+  EXPECT_NE(e.find("transitions.chunk_length"), std::string::npos) << e;
 }
 
 TEST(GatewayCoreTest, MocapFrameTransformIsApplied) {
