@@ -32,11 +32,13 @@
 #include "common/dds/topics.h"
 #include "common/nn/gaussian_policy.h"
 #include "common/process/child_process.h"
+#include "common/replay/continuous_buffer.h"
 #include "common/sim/observation.h"
 #include "common/sim/scenario_config.h"
 #include "idl/estopPubSubTypes.h"
 #include "idl/mocapPubSubTypes.h"
 #include "idl/policyPubSubTypes.h"
+#include "idl/transitionsPubSubTypes.h"
 #include "idl/wheel_cmdPubSubTypes.h"
 #include "tests/common/process/process_test_util.h"
 
@@ -245,6 +247,84 @@ TEST_F(GatewayTest, Ros2PosesInAndCmdVelOut) {
   ASSERT_TRUE(child("gateway").wait_for_exit(seconds(10)));
   EXPECT_TRUE(all_robots([](const RobotRow& r) { return r.left == 0.0 && r.right == 0.0; }, seconds(5)))
       << metrics_text();
+}
+
+// Issue 13: with transitions.publish the gateway feeds a learner like any
+// actor. Every chunk it publishes on mact/transitions decodes and a learner's
+// buffer accepts it (no drop, no gap, every chunk continuing its segment bit
+// for bit), and every robot's arrival ends its episode with a terminal step.
+TEST_F(GatewayTest, PublishesTheRobotsTransitionsForALearner) {
+  constexpr std::uint32_t kDomain = 79;
+  constexpr int kRobots = 5;
+  constexpr int kChunkLength = 20;
+  dds::Participant participant(kDomain);
+  dds::Reader<mact::msg::TransitionChunkPubSubType> reader(participant, dds::topic_name(dds::kTransitionsTopic),
+                                                           dds::kTransitionsQos.reader);
+  common::ContinuousBufferConfig buffer_config;
+  buffer_config.capacity = 200000;
+  buffer_config.obs_dim =
+      common::make_observation_spec(common::load_scenario_config("deploy/configs/scenario_10.yaml")).dim();
+  buffer_config.act_dim = 2;
+  common::ContinuousTransitionBuffer buffer(buffer_config);
+  std::vector<common::TransitionChunk> chunks;
+  int undecodable = 0, refused = 0;
+  std::map<std::uint32_t, int> terminals;  // agent -> terminal steps
+  mact::msg::TransitionChunk msg;
+  auto poll = [&] {
+    while (reader.take(msg)) {
+      common::TransitionChunk chunk;
+      if (dds::from_msg(msg, chunk) != dds::DecodeStatus::kOk) {
+        ++undecodable;
+        continue;
+      }
+      if (buffer.add_chunk(chunk) != common::ChunkStatus::kAccepted) ++refused;
+      terminals[chunk.agent_id] += chunk.terminals.back();
+      chunks.push_back(std::move(chunk));
+    }
+  };
+
+  emulator(kDomain, kRobots);
+  const std::string config = dir_.file("gateway_transitions.yaml");
+  std::ofstream(config) << "robots_file: " << robots_file() << "\n"
+                        << "policy: {spec: \"" << kMact << "\"}\n"
+                        << "transitions: {publish: true, actor_id: 1000, chunk_length: " << kChunkLength << "}\n";
+  start("gateway", {kBin + "/gateway/mact_gateway", "-c", config, "--domain", std::to_string(kDomain)});
+  EXPECT_TRUE(all_robots([](const RobotRow& r) { return r.arrived; }, seconds(90)))
+      << metrics_text() << "\ngateway log:\n" << log("gateway");
+  EXPECT_TRUE(wait_until([&] {
+    poll();
+    return static_cast<int>(terminals.size()) == kRobots;
+  }, seconds(10))) << terminals.size() << " robots' terminal steps seen\n" << log("gateway");
+  ASSERT_TRUE(child("gateway").signal(SIGINT));
+  const auto status = child("gateway").wait_for_exit(seconds(10));
+  ASSERT_TRUE(status);
+  EXPECT_EQ(process::exit_code(*status), 0) << log("gateway");
+  poll();  // the gateway handed everything over before exiting
+
+  ASSERT_GT(chunks.size(), 0u) << log("gateway");
+  EXPECT_EQ(undecodable, 0);
+  EXPECT_EQ(refused, 0);
+  const common::BufferCounters& b = buffer.counters();
+  EXPECT_EQ(b.dropped_total(), 0u);
+  EXPECT_EQ(b.chunks_accepted, chunks.size());
+  EXPECT_EQ(b.gaps, 0u) << "no chunk lost";
+  EXPECT_EQ(b.continuity_breaks, 0u);
+  std::map<std::uint32_t, long> steps;  // agent -> transitions
+  for (const common::TransitionChunk& c : chunks) {
+    EXPECT_EQ(c.actor_id, 1000u);
+    EXPECT_EQ(c.policy_version, 0u) << "a pinned file";
+    EXPECT_LE(c.steps(), kChunkLength);
+    steps[c.agent_id] += c.steps();
+  }
+  for (int i = 0; i < kRobots; ++i) {
+    const auto agent = static_cast<std::uint32_t>(i);
+    EXPECT_EQ(terminals[agent], 1) << "robot " << i << ": its arrival is terminal, once";
+    // 1.7 m at most 0.14 m/s in 32 ms steps: at least ~380 transitions.
+    EXPECT_GT(steps[agent], 300) << "robot " << i;
+  }
+  EXPECT_EQ(b.steps_accepted, static_cast<std::uint64_t>(buffer.size()));
+  // Its exit summary: "... N published, 0 dropped; ...".
+  EXPECT_TRUE(std::regex_search(log("gateway"), std::regex("[0-9]+ published, 0 dropped"))) << log("gateway");
 }
 
 // Must-show: when one robot's poses stop, its commanded speed is zero within
