@@ -348,12 +348,17 @@ void GatewayService::run() {
       record_transitions();
     }
     const std::optional<double> pose_received = take_poses();
+    // Every wake (a sample left untaken would keep the wait set triggered):
+    // outside core.step(), so a swap always falls between two steps.
+    take_policies();
     const double t = now_s();
     if (t < next_step || (!pose_received && t < next_step + timer_grace)) continue;
-    take_policies();  // between steps: a swap never happens during one
     send(core.step(t), false);
     ++counters_.steps;
-    if (pose_received) counters_.latency_ms.push_back((now_s() - *pose_received) * 1e3);
+    // The final percentiles are over the first 10M steps (~3.6 days at 31 Hz; 80 MB).
+    if (pose_received && counters_.latency_ms.size() < 10'000'000) {
+      counters_.latency_ms.push_back((now_s() - *pose_received) * 1e3);
+    }
     record_transitions();
     next_step += period;
     if (next_step < t) next_step = t + period;  // fell behind: do not burst
@@ -385,8 +390,8 @@ void GatewayService::run() {
 
   // Every robot to zero, on every output, before returning.
   send(core.stop_all(), true);
-  if (wheel_writer) wheel_writer->wait_for_acknowledgments(std::chrono::milliseconds(500));
-  for (auto& w : cmd_vel_writers) w->wait_for_acknowledgments(std::chrono::milliseconds(200));
+  if (wheel_writer) wheel_writer->wait_for_acknowledgments(std::chrono::seconds(1));
+  for (auto& w : cmd_vel_writers) w->wait_for_acknowledgments(std::chrono::seconds(1));
   if (lab) {
     // Every open segment ends (truncated); hand what is left to a matched
     // learner for at most 2 s, the robots already stopped.

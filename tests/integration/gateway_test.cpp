@@ -334,13 +334,12 @@ TEST_F(GatewayTest, LostPosesStopThatRobotOnly) {
   Recorder rec(kDomain);
   emulator(kDomain, 5, {"--hide", "2@3"});
   gateway(kDomain);
-  // Poses of robot 2 stop 3 s after the emulator starts; wait until its
-  // commands say stale and one more second has passed.
+  // Poses of robot 2 stop 3 s after the emulator starts: wait until none has
+  // come for a second (a loaded machine may make it stale for a moment before).
   ASSERT_TRUE(rec.poll_until([&] {
-    for (const auto& c : rec.of(2)) if (c.stop_reasons() & kStale) return true;
-    return false;
-  }, seconds(30))) << log("gateway");
-  std::this_thread::sleep_for(seconds(1));
+    const auto last = rec.last_capture_ns(2);
+    return last && dds::now_ns() - *last > 1'000'000'000;
+  }, seconds(30))) << log("emulator");
   rec.poll();
   const std::optional<std::int64_t> last_capture = rec.last_capture_ns(2);
   ASSERT_TRUE(last_capture);
