@@ -52,7 +52,7 @@ for spec in "${policies[@]}"; do
   name=${spec%%=*}
   for ((e = 0; e < episodes; e++)); do
     seed=$(python3 -c "print($seed_base + $e)")  # the simulator's evaluation seed e
-    run="$out/runs/${name}_$e"
+    run="$out/runs/${n}_${name}_$e"
     rm -rf "$run"; mkdir -p "$run"
     "$BUILD_DIR/gateway/emulator/mact_lab_emulator" -c "$emulator_config" --robots "$n" --seed "$seed" \
       --domain "$domain" --tcp-base-port 0 --robots-out "$run/robots.yaml" --metrics-out "$run/metrics.csv" \
