@@ -29,17 +29,24 @@ domain=64
 cfg=deploy/configs/train_10.yaml
 ip netns exec "$a" fastdds discovery -i 0 -l 10.77.$n.1 -p 11811 > "$work/server.log" 2>&1 & pids="$pids $!"
 sleep 1
-ip netns exec "$a" "$build/learner/mact_learner" -c $cfg --domain $domain -o "$work/out" -n 8000 --eval-every 100000000 > "$work/learner.log" 2>&1 & learner=$!; pids="$pids $learner"
+# The actors make 20000 env steps each (8000 chunks in all): more than every
+# queue between them and the learner holds (pending, writer and reader
+# histories, staging: about 2100 chunks), so they must wait for the learner
+# and take its new policies meanwhile (the hot swap over UDP); with fewer they
+# could finish on the first policy before the learner's first update. 0.1
+# updates per env step (0.01 per transition) keeps the learner's 40000 env
+# steps to a few seconds of updates.
+ip netns exec "$a" "$build/learner/mact_learner" -c $cfg --domain $domain -o "$work/out" -n 40000 --updates-per-env-step 0.1 --eval-every 100000000 > "$work/learner.log" 2>&1 & learner=$!; pids="$pids $learner"
 ip netns exec "$a" "$build/discriminator/mact_discriminator" -c $cfg --domain $domain > "$work/disc.log" 2>&1 & pids="$pids $!"
-ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 1 --max-env-steps 4000 > "$work/actor_1.log" 2>&1 & pids="$pids $!"
-ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 2 --max-env-steps 4000 > "$work/actor_2.log" 2>&1 & pids="$pids $!"
+ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 1 --max-env-steps 20000 > "$work/actor_1.log" 2>&1 & pids="$pids $!"
+ip netns exec "$b" "$build/actor/mact_actor" -c $cfg --domain $domain --actor-id 2 --max-env-steps 20000 > "$work/actor_2.log" 2>&1 & pids="$pids $!"
 i=0; while kill -0 $learner 2>/dev/null && [ $i -lt 240 ]; do sleep 0.5; i=$((i+1)); done
 fail() { echo "multihost_test: FAILED: $*"; for f in learner actor_1 actor_2 disc server; do echo "--- $f"; tail -n 15 "$work/$f.log"; done; exit 1; }
-kill -0 $learner 2>/dev/null && fail "the learner did not finish its 8000 env steps in 120 s"
+kill -0 $learner 2>/dev/null && fail "the learner did not finish its 40000 env steps in 120 s"
 wait $learner; [ $? -eq 0 ] || fail "the learner exited non-zero"
 done_line=$(grep "learner: done:" "$work/learner.log") || fail "no final line"
 echo "$done_line"
-echo "$done_line" | grep -q "done: 8000 env steps" || fail "not 8000 env steps"
+echo "$done_line" | grep -q "done: 40000 env steps" || fail "not 40000 env steps"
 accepted=$(echo "$done_line" | sed -n 's/.* \([0-9]*\) chunks accepted of \([0-9]*\) (0 undecodable, 0 refused by the buffer, 0 stale, 0 bad version), 0 gaps.*/\1 \2/p')
 [ -n "$accepted" ] || fail "drops or gaps: $done_line"
 set -- $accepted
@@ -47,8 +54,8 @@ set -- $accepted
 sleep 3  # the actors finish their exit
 published=0; newest=0
 for k in 1 2; do
-  c=$(sed -n 's/.*stopped after 4000 env steps, \([0-9]*\) chunks.*/\1/p' "$work/actor_$k.log")
-  [ -n "$c" ] || fail "actor $k did not stop after 4000 env steps"
+  c=$(sed -n 's/.*stopped after 20000 env steps, \([0-9]*\) chunks.*/\1/p' "$work/actor_$k.log")
+  [ -n "$c" ] || fail "actor $k did not stop after 20000 env steps"
   published=$((published + c))
   # Every actor starts on the learner's first policy (it waits for it), so
   # version >= 1 has crossed the link; a fast actor may finish before the next.
