@@ -510,6 +510,38 @@ TEST_F(GatewayTest, RefusesAMismatchedPolicyAndHotSwapsAPromotedOne) {
   }
 }
 
+// Following the training policy is an explicit option (--policy-source
+// live): the gateway takes each newer version on mact/policy and ignores an
+// older one.
+TEST_F(GatewayTest, LiveSourceFollowsNewerTrainingPolicies) {
+  constexpr std::uint32_t kDomain = 78;
+  Recorder rec(kDomain);
+  emulator(kDomain, 3);
+  gateway(kDomain, {"--policy-source", "live"});
+  ASSERT_TRUE(rec.poll_until([&] { return rec.log().size() > 10 * 3; }, seconds(30))) << log("gateway");
+  const std::uint64_t lab_hash =
+      common::make_observation_spec(common::load_scenario_config("deploy/configs/scenario_10.yaml")).hash();
+  const common::GaussianPolicy sac = common::GaussianPolicy::load(kSacFile, lab_hash);
+  dds::Writer<mact::msg::PolicyPubSubType> w(rec.participant(), dds::topic_name(dds::kPolicyTopic),
+                                             dds::kPolicyQos.writer);
+  ASSERT_TRUE(w.wait_for_readers(1, seconds(10)));
+  auto publish = [&](std::uint64_t version) {
+    mact::msg::Policy msg;
+    dds::to_msg(sac, version, 0, msg);
+    msg.stamp_ns(dds::now_ns());
+    ASSERT_TRUE(w.write(msg));
+    ASSERT_TRUE(w.wait_for_acknowledgments(seconds(5)));
+  };
+  publish(7);
+  ASSERT_TRUE(rec.poll_until([&] { return rec.log().back().policy_version() == 7; }, seconds(10))) << log("gateway");
+  publish(5);  // older than the one in use: ignored
+  const std::size_t mark = rec.log().size();
+  ASSERT_TRUE(rec.poll_until([&] { return rec.log().size() > mark + 10 * 3; }, seconds(10)));
+  for (std::size_t k = mark; k < rec.log().size(); ++k) EXPECT_EQ(rec.log()[k].policy_version(), 7u);
+  publish(9);
+  EXPECT_TRUE(rec.poll_until([&] { return rec.log().back().policy_version() == 9; }, seconds(10))) << log("gateway");
+}
+
 // Must-show: stopping the gateway with SIGINT or SIGTERM leaves every
 // emulated robot at zero speed.
 TEST_F(GatewayTest, SignalsLeaveEveryRobotAtZero) {
