@@ -15,6 +15,7 @@
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
 #include "common/util/config_error.h"
+#include "common/util/percentile.h"
 #include "common/util/yaml_fields.h"
 #include "idl/episodePubSubTypes.h"
 #include "idl/policyPubSubTypes.h"
@@ -301,11 +302,10 @@ void ActorService::run() {
                counters_.transitions_published, counters_.episodes, counters_.policy_version);
   if (swap_latency_ms.size() > 1) {
     // The first policy may have waited in the learner's history (transient local): not a swap.
-    std::vector<double> swaps(swap_latency_ms.begin() + 1, swap_latency_ms.end());
-    std::sort(swaps.begin(), swaps.end());
-    auto quantile = [&](double q) { return swaps[static_cast<std::size_t>(q * static_cast<double>(swaps.size() - 1))]; };
+    const std::vector<double> swaps(swap_latency_ms.begin() + 1, swap_latency_ms.end());
     spdlog::info("actor {}: policy publish -> applied: p50 {:.2f} ms, p99 {:.2f} ms, max {:.2f} ms over {} swaps",
-                 rollout_config.actor_id, quantile(0.5), quantile(0.99), swaps.back(), swaps.size());
+                 rollout_config.actor_id, common::percentile(swaps, 50), common::percentile(swaps, 99),
+                 common::percentile(swaps, 100), swaps.size());
   }
 }
 

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
-#include <thread>
 
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
@@ -18,6 +17,7 @@
 #include "common/dds/profiles.h"
 #include "common/dds/topics.h"
 #include "common/util/config_error.h"
+#include "gateway/deliver.h"
 #include "idl/estopPubSubTypes.h"
 
 namespace {
@@ -60,24 +60,20 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     const auto timeout = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(wait));
-    writer.wait_for_readers(1, timeout);
     mact::msg::EStop msg;
     msg.source(source);
     msg.active(stop);
     msg.reason(reason);
-    msg.stamp_ns(dds::now_ns());
-    writer.write(msg);
-    const bool acked = writer.wait_for_acknowledgments(timeout);
-    const std::size_t gateways = writer.matched_readers();
-    if (gateways == 0 || !acked) {
-      spdlog::error("mact_estop: {} by '{}' acknowledged by {} of {} readers on domain {} within {} s", stop ? "stop" : "release",
-                    source, acked ? gateways : 0, gateways, domain, wait);
+    const mact::gateway::Delivery d = mact::gateway::deliver(writer, msg, timeout);
+    if (!d.ok()) {
+      spdlog::error("mact_estop: {} by '{}' acknowledged by {} of {} readers on domain {} within {} s",
+                    stop ? "stop" : "release", source, d.acknowledged ? d.readers : 0, d.readers, domain, wait);
     } else {
-      spdlog::info("mact_estop: {} by '{}' acknowledged by {} reader(s) on domain {}", stop ? "stop" : "release", source,
-                   gateways, domain);
+      spdlog::info("mact_estop: {} by '{}' acknowledged by {} reader(s) on domain {}", stop ? "stop" : "release",
+                   source, d.readers, domain);
     }
-    while (hold && !g_stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    return gateways > 0 && acked ? 0 : 3;
+    if (hold) mact::gateway::hold_until(g_stop);
+    return d.ok() ? 0 : 3;
   } catch (const mact::common::ConfigError& e) {
     std::cerr << "mact_estop: " << e.what() << std::endl;
     return 2;

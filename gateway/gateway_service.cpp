@@ -22,6 +22,7 @@
 #include "common/policy/policy_factory.h"
 #include "common/replay/incarnation.h"
 #include "common/util/config_error.h"
+#include "common/util/percentile.h"
 #include "gateway/epuck_link.h"
 #include "gateway/epuck_protocol.h"
 #include "gateway/gateway_core.h"
@@ -52,23 +53,6 @@ double seconds_since(Clock::time_point origin, Clock::time_point t) {
   return std::chrono::duration<double>(t - origin).count();
 }
 
-/// A network received on a policy topic, owned.
-class ReceivedPolicy final : public common::Policy {
- public:
-  ReceivedPolicy(common::GaussianPolicy network, std::string name)
-      : network_(std::move(network)), name_(std::move(name)) {}
-  std::string name() const override { return name_; }
-  std::uint64_t obs_spec_hash() const override { return network_.obs_spec_hash(); }
-  void act(const common::RowMatrix& obs, common::RowMatrix& actions) override {
-    network_.act_deterministic(obs, actions, workspace_);
-  }
-
- private:
-  common::GaussianPolicy network_;
-  std::string name_;
-  common::PolicyWorkspace workspace_;
-};
-
 void attach(fdds::WaitSet& waitset, fdds::DataReader* reader) {
   fdds::StatusCondition& condition = reader->get_statuscondition();
   condition.set_enabled_statuses(fdds::StatusMask::data_available());
@@ -76,14 +60,6 @@ void attach(fdds::WaitSet& waitset, fdds::DataReader* reader) {
 }
 
 }  // namespace
-
-double percentile(std::vector<double> values, double p) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const double rank = std::ceil(p / 100.0 * static_cast<double>(values.size()));
-  const auto index = static_cast<std::size_t>(std::clamp(rank, 1.0, static_cast<double>(values.size()))) - 1;
-  return values[index];
-}
 
 GatewayService::GatewayService(const GatewayConfig& config) : config_(config) { config_.validate(); }
 
@@ -267,13 +243,12 @@ void GatewayService::run() {
     }
     std::string why;
     std::optional<common::GaussianPolicy> network = dds::from_msg(policy_msg, lab_hash, why);
-    if (network && (network->obs_dim() != core.obs_spec().dim() || network->act_dim() != 2)) {
-      why = "network of " + std::to_string(network->obs_dim()) + " inputs, " + std::to_string(network->act_dim()) +
-            " outputs; the lab's observation has " + std::to_string(core.obs_spec().dim());
-      network.reset();
+    if (network) {
+      why = common::learned_policy_mismatch(*network, core.obs_spec());
+      if (!why.empty()) network.reset();
     }
     const std::string name = config_.policy.source == PolicySource::kLive ? "live" : "promoted";
-    if (network && core.set_policy(std::make_unique<ReceivedPolicy>(std::move(*network), name), policy_msg.version(),
+    if (network && core.set_policy(common::make_learned_policy(std::move(*network), name), policy_msg.version(),
                                    why)) {
       ++counters_.policies_applied;
       spdlog::info("gateway: {} policy version {} in use (from step {})", name, policy_msg.version(),
@@ -379,7 +354,8 @@ void GatewayService::run() {
                                        counters_.latency_ms.end());
       spdlog::info("gateway: step {}, policy {} v{}, {} of {} moving{}{}; pose-in to command-out p50 {:.2f} ms, "
                    "p99 {:.2f} ms", core.counters().steps, core.policy_name(), core.policy_version(), moving, n,
-                   stopped.empty() ? "" : ", stopped:", stopped, percentile(recent, 50), percentile(recent, 99));
+                   stopped.empty() ? "" : ", stopped:", stopped, common::percentile(recent, 50),
+                   common::percentile(recent, 99));
       if (lab) {
         spdlog::info("gateway: transitions: {} chunks published, {} waiting, {} dropped; {} episodes, {} arrivals",
                      counters_.chunks_published, pending.size(), counters_.chunks_dropped, lab->counters().episodes,
@@ -413,7 +389,7 @@ void GatewayService::run() {
   spdlog::info("gateway: stopped every robot; done: {} control steps, {} policies applied, {} refused, pose-in to "
                "command-out p50 {:.3f} ms p99 {:.3f} ms over {} steps",
                counters_.steps, counters_.policies_applied, counters_.policies_refused,
-               percentile(counters_.latency_ms, 50), percentile(counters_.latency_ms, 99),
+               common::percentile(counters_.latency_ms, 50), common::percentile(counters_.latency_ms, 99),
                counters_.latency_ms.size());
 }
 

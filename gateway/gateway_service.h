@@ -55,7 +55,4 @@ class GatewayService {
   GatewayServiceCounters counters_;
 };
 
-/// p-th percentile (0..100) of `values` (nearest rank); 0 for none.
-double percentile(std::vector<double> values, double p);
-
 }  // namespace mact::gateway

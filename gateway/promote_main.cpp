@@ -11,7 +11,6 @@
 #include <chrono>
 #include <csignal>
 #include <iostream>
-#include <thread>
 
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
@@ -22,6 +21,7 @@
 #include "common/sim/observation.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/config_error.h"
+#include "gateway/deliver.h"
 #include "idl/policyPubSubTypes.h"
 
 namespace {
@@ -95,20 +95,16 @@ int main(int argc, char** argv) {
                                                     dds::kPolicyQos.writer);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    writer.wait_for_readers(1, timeout);
-    msg.stamp_ns(dds::now_ns());
-    writer.write(msg);
-    const bool acked = writer.wait_for_acknowledgments(timeout);
-    const std::size_t gateways = writer.matched_readers();
-    if (gateways == 0 || !acked) {
+    const mact::gateway::Delivery d = mact::gateway::deliver(writer, msg, timeout);
+    if (!d.ok()) {
       spdlog::error("mact_promote: version {} ({}) acknowledged by no gateway on domain {} within {} s", msg.version(),
                     live ? "live" : file, domain, wait);
     } else {
       spdlog::info("mact_promote: version {} ({}, obs-spec hash {}) acknowledged by {} gateway(s) on domain {}",
-                   msg.version(), live ? "live" : file, msg.obs_spec_hash(), gateways, domain);
+                   msg.version(), live ? "live" : file, msg.obs_spec_hash(), d.readers, domain);
     }
-    while (hold && !g_stop.load()) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    return gateways > 0 && acked ? 0 : 3;
+    if (hold) mact::gateway::hold_until(g_stop);
+    return d.ok() ? 0 : 3;
   } catch (const mact::common::ConfigError& e) {
     std::cerr << "mact_promote: " << e.what() << std::endl;
     return 2;

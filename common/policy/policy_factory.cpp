@@ -63,14 +63,19 @@ std::unique_ptr<Policy> make_policy(const PolicySpec& spec, const ScenarioConfig
   }
   const ObservationSpec observation = make_observation_spec(scenario);
   GaussianPolicy network = GaussianPolicy::load(spec.file, observation.hash());
-  // The hash covers the observation layout; the sizes are checked as well so
-  // that a file that passes it can never index outside an observation row.
-  if (network.obs_dim() != observation.dim() || network.act_dim() != 2) {
-    throw ConfigError(spec.file + ": policy maps " + std::to_string(network.obs_dim()) + " -> " +
-                      std::to_string(network.act_dim()) + ", the scenario needs " +
-                      std::to_string(observation.dim()) + " -> 2");
-  }
-  return std::make_unique<OwnedGaussianMeanPolicy>(std::move(network), spec.name);
+  const std::string mismatch = learned_policy_mismatch(network, observation);
+  if (!mismatch.empty()) throw ConfigError(spec.file + ": " + mismatch);
+  return make_learned_policy(std::move(network), spec.name);
+}
+
+std::string learned_policy_mismatch(const GaussianPolicy& network, const ObservationSpec& spec) {
+  if (network.obs_dim() == spec.dim() && network.act_dim() == 2) return "";
+  return "policy maps " + std::to_string(network.obs_dim()) + " -> " + std::to_string(network.act_dim()) +
+         ", the scenario needs " + std::to_string(spec.dim()) + " -> 2";
+}
+
+std::unique_ptr<Policy> make_learned_policy(GaussianPolicy network, std::string name) {
+  return std::make_unique<OwnedGaussianMeanPolicy>(std::move(network), std::move(name));
 }
 
 }  // namespace mact::common

@@ -12,6 +12,8 @@
 #include <string>
 
 #include "common/baselines/baselines_config.h"
+#include "common/nn/gaussian_policy.h"
+#include "common/sim/observation.h"
 #include "common/policy/policy.h"
 #include "common/sim/scenario_config.h"
 
@@ -33,6 +35,15 @@ bool is_classical_policy(const std::string& name);
 /// policy NAME=FILE. Throws ConfigError quoting `text` on an empty name, a file
 /// given to a classical controller, or a learned name without a file.
 PolicySpec parse_policy_spec(const std::string& text);
+
+/// Why `network` cannot act on observations of `spec` ("" when it can): it
+/// must map spec.dim() inputs to the 2 wheel commands. The hash says which
+/// layout a network was trained for; this says it can never index outside a row.
+std::string learned_policy_mismatch(const GaussianPolicy& network, const ObservationSpec& spec);
+
+/// A learned policy that owns `network` and acts with its mean action (e.g.
+/// a network received on mact/policy).
+std::unique_ptr<Policy> make_learned_policy(GaussianPolicy network, std::string name);
 
 /// The policy behind `spec` for `scenario` (baselines read their section of
 /// `baselines`); a learned one owns its network and acts with its mean action.

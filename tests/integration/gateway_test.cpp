@@ -41,6 +41,7 @@
 #include "idl/transitionsPubSubTypes.h"
 #include "idl/wheel_cmdPubSubTypes.h"
 #include "tests/common/process/process_test_util.h"
+#include "tests/integration/process_fixture.h"
 
 namespace mact {
 namespace {
@@ -147,25 +148,14 @@ bool moving(const mact::msg::WheelCmd& c) { return c.stop_reasons() == 0 && (c.l
   return ::testing::AssertionSuccess();
 }
 
-class GatewayTest : public ::testing::Test {
+class GatewayTest : public testing::ProcessFixture {
  protected:
-  static void SetUpTestSuite() { dds::load_profiles(dds::default_profiles_path()); }
+  GatewayTest() : ProcessFixture("mact_gateway_test") {}
 
-  std::string log_path(const std::string& name) const { return dir_.file(name + ".log"); }
-  std::string log(const std::string& name) const { return read_file(log_path(name)); }
   std::string robots_file() const { return dir_.file("robots.yaml"); }
   std::string metrics_file() const { return dir_.file("metrics.csv"); }
   std::vector<RobotRow> metrics() const { return parse_metrics(read_file(metrics_file())); }
 
-  ChildProcess& start(const std::string& name, std::vector<std::string> argv) {
-    ProcessSpec spec;
-    spec.name = name;
-    spec.argv = std::move(argv);
-    spec.log_path = log_path(name);
-    children_.erase(name);
-    return children_.emplace(name, ChildProcess::start(spec)).first->second;
-  }
-  ChildProcess& child(const std::string& name) { return children_.at(name); }
 
   // The emulator with `robots` robots on `domain`; waits for its robots file.
   void emulator(std::uint32_t domain, int robots, const std::vector<std::string>& extra = {}) {
@@ -216,8 +206,6 @@ class GatewayTest : public ::testing::Test {
     EXPECT_NE(log("gateway").find("stopped every robot"), std::string::npos) << log("gateway");
   }
 
-  ScratchDir dir_{"mact_gateway_test"};
-  std::map<std::string, ChildProcess> children_;  // destroyed (stopped) before dir_
 };
 
 // Must-show: closed loop with 5 and with 8 robots, mocap noise 1 mm, 10 ms

@@ -37,6 +37,7 @@
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
 #include "tests/common/process/process_test_util.h"
+#include "tests/integration/process_fixture.h"
 
 namespace mact {
 namespace {
@@ -103,22 +104,12 @@ bool strictly_increasing(const std::vector<std::uint64_t>& v) {
   return true;
 }
 
-class ServiceTest : public ::testing::Test {
+class ServiceTest : public testing::ProcessFixture {
  protected:
-  static void SetUpTestSuite() { dds::load_profiles(dds::default_profiles_path()); }
+  ServiceTest() : ProcessFixture("mact_service_test") {}
 
-  std::string log_path(const std::string& name) const { return dir_.file(name + ".log"); }
-  std::string log(const std::string& name) const { return read_file(log_path(name)); }
   std::string out() const { return dir_.file("out"); }
 
-  ChildProcess& start(const std::string& name, std::vector<std::string> argv) {
-    ProcessSpec spec;
-    spec.name = name;
-    spec.argv = std::move(argv);
-    spec.log_path = log_path(name);
-    children_.erase(name);
-    return children_.emplace(name, ChildProcess::start(spec)).first->second;
-  }
   ChildProcess& learner(std::uint32_t domain, const std::vector<std::string>& extra) {
     std::vector<std::string> argv = {kBin + "/learner/mact_learner", "-c", kConfig, "--domain",
                                      std::to_string(domain), "-o", out(), "--eval-every", "100000000"};
@@ -136,7 +127,6 @@ class ServiceTest : public ::testing::Test {
     argv.insert(argv.end(), extra.begin(), extra.end());
     return start(name.empty() ? "actor_" + std::to_string(id) : name, argv);
   }
-  ChildProcess& child(const std::string& name) { return children_.at(name); }
 
   /// The first match of `pattern` in a child's log, waiting up to `bound`.
   std::optional<std::smatch> wait_for_log(const std::string& name, const std::string& pattern, milliseconds bound) {
@@ -162,8 +152,6 @@ class ServiceTest : public ::testing::Test {
   }
   static std::uint64_t number(const std::smatch& m, int k) { return std::stoull(m[k].str()); }
 
-  ScratchDir dir_{"mact_service_test"};
-  std::map<std::string, ChildProcess> children_;  // destroyed (stopped) before dir_
   std::vector<std::string> logs_;
 };
 
