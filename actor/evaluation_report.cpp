@@ -380,17 +380,31 @@ std::string format_trajectory_csv(const Trajectory& trajectory) {
   return out.str();
 }
 
+TrajectoryLayout trajectory_layout(std::size_t panels) {
+  MACT_CHECK(panels > 0) << "a trajectory figure needs a panel";
+  TrajectoryLayout layout;
+  layout.columns = static_cast<int>(std::min<std::size_t>(panels, kTrajectoryMaxColumns));
+  const std::size_t columns = static_cast<std::size_t>(layout.columns);
+  layout.rows = static_cast<int>((panels + columns - 1) / columns);
+  layout.width = layout.columns * kTrajectoryPanelWidth;
+  layout.height = layout.rows * kTrajectoryPanelHeight;
+  return layout;
+}
+
 std::string format_gnuplot_script(const TrajectoryPlot& plot) {
   const std::size_t panels = plot.policy_names.size();
   MACT_CHECK(panels == plot.csv_paths.size() && panels > 0) << "one CSV per policy";
+  const TrajectoryLayout layout = trajectory_layout(panels);
   std::ostringstream out;
   const double h = plot.half_size;
-  out << "set terminal pngcairo size " << 420 * panels << ",460 noenhanced font 'sans,10'\n";
+  out << "set terminal pngcairo size " << layout.width << "," << layout.height
+      << " noenhanced font 'sans,10'\n";
   out << "set output '" << plot.png_path << "'\n";
   out << "set datafile separator ','\n";
   out << "set size ratio -1\nunset key\n";
   out << "set xrange [" << -h << ":" << h << "]\nset yrange [" << -h << ":" << h << "]\n";
-  out << "set multiplot layout 1," << panels << " title '" << plot.title << "'\n";
+  out << "set multiplot layout " << layout.rows << "," << layout.columns << " rowsfirst title '"
+      << plot.title << "' font 'sans,13'\n";
   for (std::size_t p = 0; p < panels; ++p) {
     out << "unset object\n";
     int object = 1;

@@ -147,8 +147,25 @@ struct TrajectoryPlot {
   double half_size = 1.0;  ///< metres
 };
 
+/// The grid of a trajectory figure: panels fill rows of at most
+/// kTrajectoryMaxColumns, left to right, then top to bottom.
+inline constexpr int kTrajectoryMaxColumns = 4;
+inline constexpr int kTrajectoryPanelWidth = 420;   ///< pixels
+inline constexpr int kTrajectoryPanelHeight = 460;  ///< pixels
+
+struct TrajectoryLayout {
+  int columns = 0;  ///< min(panels, kTrajectoryMaxColumns)
+  int rows = 0;     ///< ceil(panels / columns)
+  int width = 0;    ///< pixels: columns * kTrajectoryPanelWidth
+  int height = 0;   ///< pixels: rows * kTrajectoryPanelHeight
+};
+
+/// The grid for `panels` panels; `panels` must be positive.
+TrajectoryLayout trajectory_layout(std::size_t panels);
+
 /// A gnuplot script (pngcairo) drawing the arena, obstacles as circles, starts,
-/// goals and each agent's path, one panel per policy.
+/// goals and each agent's path, one panel per policy titled with its name, in
+/// the grid of trajectory_layout() under the figure's title.
 std::string format_gnuplot_script(const TrajectoryPlot& plot);
 
 /// Writes `text` to `path`; throws ConfigError naming the path on failure.

@@ -16,7 +16,8 @@ echo "== training MACT on a local cluster (deploy/configs/cluster_10.yaml -> tra
 # A checkpoint left by an earlier run would be resumed: start afresh.
 rm -f runs/quickstart/learner_checkpoint.bin
 "$BUILD_DIR/deploy/tools/mact_launch" --config deploy/configs/cluster_10.yaml --output-dir runs/quickstart "$@"
-deploy/plot_curves.sh runs/quickstart/curve_success.png success_rate "mact=runs/quickstart/curve.csv"
+deploy/plot_curves.sh --title "MACT, 10 agents, local cluster (deploy/configs/cluster_10.yaml), 1 seed" \
+  runs/quickstart/curve_success.png success+danger "mact=runs/quickstart/curve.csv"
 echo "== evaluating the trained policy beside APF and ORCA on 50 evaluation seeds"
 "$BUILD_DIR/actor/mact_evaluate" --policy apf --policy orca --policy mact=runs/quickstart/policy.bin \
   --scenario deploy/configs/scenario_10.yaml --episodes 50 --trajectory 0 --out runs/quickstart/eval

@@ -2,9 +2,11 @@
 # Curves and a summary table from the runs of deploy/run_learning.sh
 # (<agents>_<algorithm>_s<seed>/curve.csv under RUN_DIR).
 #   deploy/summarize_learning.sh RUN_DIR [OUT=RUN_DIR]
-# Writes OUT/curves_<agents>_<metric>.png and OUT/summary.md.
+# Writes OUT/curves_<agents>_success_danger.png (success and danger-state rate
+# side by side), OUT/curves_<agents>_eval_return.png and OUT/summary.md; each
+# figure is titled with the agent count, RUN_DIR, the stages and the seeds.
 set -euo pipefail
-case "${1:-}" in -h|--help) sed -n '2,5p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,7p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 dir=${1:?usage: summarize_learning.sh RUN_DIR [OUT]}
 out=${2:-$dir}
@@ -15,10 +17,11 @@ summary="$out/summary.md"
   echo "|---|---|---|---|---|---|---|---|---|---|"
 } > "$summary"
 for n in 5 10; do
-  specs=()
+  specs=(); seed_counts=()
   for a in sac ppo mact; do
     ls "$dir/${n}_${a}_s"*/curve.csv > /dev/null 2>&1 || continue
     specs+=("$a=$dir/${n}_${a}_s*/curve.csv")
+    seeds_of=( "$dir/${n}_${a}_s"*/curve.csv ); seed_counts+=("${#seeds_of[@]}")
     # Final row of each seed's curve; mean over seeds.
     awk -F, -v n="$n" -v a="$a" '
       FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; files[++nf] = FILENAME; prev = -1; next }
@@ -38,9 +41,23 @@ for n in 5 10; do
       }' "$dir/${n}_${a}_s"*/curve.csv >> "$summary"
   done
   [ "${#specs[@]}" -gt 0 ] || continue
-  for metric in success_rate danger_rate eval_return; do
-    bash deploy/plot_curves.sh "$out/curves_${n}_${metric}.png" "$metric" "${specs[@]}" > /dev/null
-  done
+  # The figures' title: stages from curve.csv's stage column (staged runs),
+  # else whether the runs continued from a checkpoint (train.log's first line).
+  curves=( "$dir/${n}_"*_s*/curve.csv )
+  stages=$(awk -F, 'FNR == 1 { st = 0; for (c = 1; c <= NF; c++) if ($c == "stage") st = c; next }
+    st && !($st in seen) { seen[$st] = 1; names = names (names == "" ? "" : ", ") $st } END { print names }' "${curves[@]}")
+  if [ -n "$stages" ]; then
+    stages="stages $stages"
+  elif head -q -n 1 "$dir/${n}_"*_s*/train.log 2> /dev/null | grep -q "starting from"; then
+    stages="continued from a checkpoint"
+  else
+    stages="from scratch"
+  fi
+  seeds=$(printf '%s\n' "${seed_counts[@]}" | sort -n | uniq \
+    | awk '{ v[NR] = $1 } END { print (NR == 1 ? v[1] : v[1] "-" v[NR]) (v[NR] == 1 ? " seed" : " seeds") " per method" }')
+  title="$n agents ($dir): $stages; $seeds"
+  bash deploy/plot_curves.sh --title "$title" "$out/curves_${n}_success_danger.png" success+danger "${specs[@]}" > /dev/null
+  bash deploy/plot_curves.sh --title "$title" "$out/curves_${n}_eval_return.png" eval_return "${specs[@]}" > /dev/null
   # Env steps at which the seed-mean MACT curve first reaches SAC's final seed-mean success.
   if ls "$dir/${n}_sac_s"*/curve.csv "$dir/${n}_mact_s"*/curve.csv > /dev/null 2>&1; then
     mean_curve() { awk -F, 'FNR == 1 { for (c = 1; c <= NF; c++) col[$c] = c; next }
@@ -61,5 +78,5 @@ for n in 5 10; do
     rm -f "$out/.sac_$n" "$out/.mact_$n"
   fi
 done
-echo "summarize_learning: wrote $summary and $out/curves_*.png"
+echo "summarize_learning: wrote $summary, $out/curves_*_success_danger.png and $out/curves_*_eval_return.png"
 cat "$summary"

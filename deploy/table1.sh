@@ -12,10 +12,13 @@
 # OUT/table1.md (methods: mean over seeds, min..max spread, seed count, each
 # seed's policy file by its SHA-256; results.csv has the paths), a
 # trajectory figure per scenario (evaluation seed index 0; the paper's Fig. 4)
-# and, from the runs' curve.csv files, the learning curves (Fig. 3) and their
-# summary (deploy/summarize_learning.sh RUN_DIR OUT).
+# in a grid of at most 4 panels a row and, from the runs' curve.csv files, the
+# learning curves (Fig. 3: OUT/curves_<n>_success_danger.png, success and
+# danger side by side, and OUT/curves_<n>_eval_return.png, titled with the
+# agents, RUN_DIR, stages and seeds) and their summary
+# (deploy/summarize_learning.sh RUN_DIR OUT).
 set -euo pipefail
-case "${1:-}" in -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
+case "${1:-}" in -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 cd "$(dirname "$0")/.."
 run_dir=${1:-runs/learning}; out=${2:-runs/table1}; episodes=${3:-50}; trained_on=${4:-}
 case "$trained_on" in ""|[1-9]|[1-9][0-9]) ;; *) echo "table1: TRAINED_ON must be an agent count, got '$trained_on'" >&2; exit 2 ;; esac
@@ -52,5 +55,5 @@ done
 if ls "$run_dir"/*_s*/curve.csv > /dev/null 2>&1; then
   bash deploy/summarize_learning.sh "$run_dir" "$out" > /dev/null
 fi
-echo "table1: wrote $table, $out/scenario_*/trajectory_*.png and (from curve.csv) $out/curves_*.png, $out/summary.md"
+echo "table1: wrote $table, $out/scenario_*/trajectory_*.png and (from curve.csv) $out/curves_*_success_danger.png, $out/curves_*_eval_return.png, $out/summary.md"
 cat "$table"

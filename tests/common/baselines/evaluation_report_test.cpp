@@ -1,10 +1,12 @@
-// The "common solved episodes" rule of actor/evaluation_report.h (it lives with
-// the baselines' tests because the evaluator is part of the baselines issue).
+// The "common solved episodes" rule of actor/evaluation_report.h, its tables and
+// the layout of its trajectory figures (it lives with the baselines' tests
+// because the evaluator is part of the baselines issue).
 #include "actor/evaluation_report.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstddef>
 #include <string>
 #include <utility>
 #include <vector>
@@ -237,6 +239,78 @@ TEST(MethodTableTest, TableOneGroupsSeedsWithMeanAndSpread) {
       "| 10 | mact | 2 | 60% (50%..70%) | 7.50% (5.00%..10.00%) | 5.00% / 2.50% | 16.0 (12.0..20.0) | "
       "1.00 (0.25) | n/a | n/a | 0 | mact_s1 333333333333, mact_s2 444444444444 |\n";
   EXPECT_EQ(table, expected);
+}
+
+// A trajectory figure of `panels` policies on a 2-agent arena with one obstacle.
+TrajectoryPlot trajectory_plot(int panels) {
+  TrajectoryPlot plot;
+  plot.title = "scenario_10, evaluation seed #0";
+  plot.png_path = "out/trajectory.png";
+  plot.num_agents = 2;
+  plot.starts = {{-1.0, 0.0}, {1.0, 0.0}};
+  plot.goals = {{1.0, 0.0}, {-1.0, 0.0}};
+  plot.obstacles = {common::Obstacle{0.0, 0.5, 0.1}};
+  plot.half_size = 1.5;
+  for (int p = 0; p < panels; ++p) {
+    plot.policy_names.push_back("policy_" + std::to_string(p) + " (success, 200 steps, 0 coll.)");
+    plot.csv_paths.push_back("out/trajectory_" + std::to_string(p) + ".csv");
+  }
+  return plot;
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(TrajectoryFigureTest, LayoutHasAtMostFourColumns) {
+  const TrajectoryLayout one = trajectory_layout(1);
+  EXPECT_EQ(one.columns, 1);
+  EXPECT_EQ(one.rows, 1);
+  const TrajectoryLayout four = trajectory_layout(4);
+  EXPECT_EQ(four.columns, 4);
+  EXPECT_EQ(four.rows, 1);
+  const TrajectoryLayout five = trajectory_layout(5);
+  EXPECT_EQ(five.columns, 4);
+  EXPECT_EQ(five.rows, 2);
+  const TrajectoryLayout eight = trajectory_layout(8);
+  EXPECT_EQ(eight.columns, 4);
+  EXPECT_EQ(eight.rows, 2);
+  const TrajectoryLayout nine = trajectory_layout(9);
+  EXPECT_EQ(nine.rows, 3);
+  EXPECT_EQ(nine.width, 4 * 420);
+  EXPECT_EQ(nine.height, 3 * 460);
+}
+
+TEST(TrajectoryFigureTest, ElevenPanelsMakeFourColumnsInThreeRows) {
+  const TrajectoryLayout layout = trajectory_layout(11);
+  EXPECT_EQ(layout.columns, 4);
+  EXPECT_EQ(layout.rows, 3);
+  EXPECT_EQ(layout.width, 1680);
+  EXPECT_EQ(layout.height, 1380);
+  const std::string script = format_gnuplot_script(trajectory_plot(11));
+  EXPECT_EQ(count(script, "set terminal pngcairo size 1680,1380 "), 1U) << script;
+  EXPECT_EQ(count(script, "set multiplot layout 3,4 rowsfirst title 'scenario_10, evaluation seed #0'"),
+            1U);
+  // One titled panel per policy, in order.
+  EXPECT_EQ(count(script, "\nplot for [i=0:1] "), 11U);
+  EXPECT_EQ(count(script, "\nset title 'policy_"), 11U);
+  EXPECT_LT(script.find("set title 'policy_0 (success, 200 steps, 0 coll.)'"),
+            script.find("set title 'policy_10 (success, 200 steps, 0 coll.)'"));
+  EXPECT_EQ(count(script, "unset multiplot"), 1U);
+}
+
+TEST(TrajectoryFigureTest, ThreePanelsMakeOneRow) {
+  const TrajectoryLayout layout = trajectory_layout(3);
+  EXPECT_EQ(layout.columns, 3);
+  EXPECT_EQ(layout.rows, 1);
+  EXPECT_EQ(layout.width, 1260);
+  EXPECT_EQ(layout.height, 460);
+  const std::string script = format_gnuplot_script(trajectory_plot(3));
+  EXPECT_EQ(count(script, "set terminal pngcairo size 1260,460 "), 1U) << script;
+  EXPECT_EQ(count(script, "set multiplot layout 1,3 rowsfirst "), 1U);
+  EXPECT_EQ(count(script, "\nplot for [i=0:1] "), 3U);
 }
 
 TEST(BaselinesConfigTest, TheShippedFileLoadsAndUnknownKeysAreRefused) {
