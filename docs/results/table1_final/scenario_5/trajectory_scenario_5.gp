@@ -1,11 +1,11 @@
-set terminal pngcairo size 4620,460 noenhanced font 'sans,10'
+set terminal pngcairo size 1680,1380 noenhanced font 'sans,10'
 set output 'docs/results/table1_final/scenario_5/trajectory_scenario_5.png'
 set datafile separator ','
 set size ratio -1
 unset key
 set xrange [-1:1]
 set yrange [-1:1]
-set multiplot layout 1,11 title 'scenario_5, evaluation seed #0'
+set multiplot layout 3,4 rowsfirst title 'scenario_5, evaluation seed #0' font 'sans,13'
 unset object
 set object 1 circle at 0,0 size 0.1 fc rgb 'gray40' fs solid 0.6 border lc rgb 'black'
 set object 2 circle at 0.45,0.2 size 0.1 fc rgb 'gray40' fs solid 0.6 border lc rgb 'black'
