@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
   CLI::App app{"mact_actor: steps training arenas with the newest policy from mact/policy and publishes\n"
                "transition chunks (mact/transitions), episodes and stats. Reads the actor's keys of a\n"
                "training config (the same file the learner reads)."};
-  std::string config_path = "deploy/configs/train_10.yaml";
+  std::string config_path = "deploy/configs/reference_10.yaml";
   std::uint32_t actor_id = 1;
   std::int64_t incarnation = -1;
   std::int64_t domain = -1;
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   std::int64_t chunk_length = -1;
   bool ros2_names = false;
   bool synthetic = false;
-  app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
+  app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("--actor-id", actor_id, "this actor's id, unique on the domain (>= 1)")->capture_default_str();
   app.add_option("--incarnation", incarnation, "override: incarnation (default: from the clock, grows on restart)");
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");

@@ -34,11 +34,11 @@ if [ "$transport" = udp ]; then
 fi
 cleanup() { kill -9 $pids 2>/dev/null; [ "$transport" = udp ] && two_hosts_down $a $b; rm -rf "$w"; }
 trap cleanup EXIT
-"${on_a[@]}" "$B/learner/mact_learner" -c deploy/configs/train_10.yaml --domain 71 -o "$w/out" -n "$budget" \
+"${on_a[@]}" "$B/learner/mact_learner" -c deploy/configs/reference_10.yaml --domain 71 -o "$w/out" -n "$budget" \
   --updates-per-env-step 0.0001 --eval-every 1000000000000 > "$w/learner.log" 2>&1 & L=$!
 pids="$pids $L"
 for k in $(seq 1 "$actors"); do
-  "${on_b[@]}" "$B/actor/mact_actor" -c deploy/configs/train_10.yaml --domain 71 --actor-id "$k" --synthetic \
+  "${on_b[@]}" "$B/actor/mact_actor" -c deploy/configs/reference_10.yaml --domain 71 --actor-id "$k" --synthetic \
     --chunk-length "$chunk" --max-env-steps "$env_per_actor" > "$w/actor_$k.log" 2>&1 & pids="$pids $!"
 done
 wait $L

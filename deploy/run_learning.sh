@@ -7,9 +7,11 @@
 #                          [--env-steps N] [--jobs 2] [--out runs/learning]
 #                          [--config FILE] [--init-from RUN_DIR]
 #
-# Each run: build/learner/mact_train -c deploy/configs/train_<agents>.yaml
+# Each run: build/learner/mact_train -c deploy/configs/reference_<agents>.yaml
 #           -a <algorithm> -s <seed> -n <env-steps> -o <out>/<agents>_<algorithm>_s<seed>
-# (algorithm ppo: deploy/configs/train_ppo_<agents>.yaml). --config: this trainer
+# (algorithm ppo: deploy/configs/train_ppo_<agents>.yaml): the reference single
+# stage of docs/RESULTS.md sections 1-10 (the staged recipes, train_<agents>.yaml
+# and deploy/configs/table1/, run with mact_train -c). --config: this trainer
 # YAML for every run instead. --init-from: a second training stage, each run
 # starts from RUN_DIR/<agents>_<algorithm>_s<seed>/checkpoint.bin.
 set -euo pipefail
@@ -50,7 +52,7 @@ export BUILD_DIR out env_steps config_file init_from
 xargs -P "$jobs" -L 1 bash -c '
   n=$0; a=$1; s=$2; dir="$out/${n}_${a}_s${s}"
   extra=(); [ -n "$env_steps" ] && extra=(-n "$env_steps")
-  config="deploy/configs/train_${n}.yaml"; [ "$a" = ppo ] && config="deploy/configs/train_ppo_${n}.yaml"
+  config="deploy/configs/reference_${n}.yaml"; [ "$a" = ppo ] && config="deploy/configs/train_ppo_${n}.yaml"
   [ -n "$config_file" ] && config=$config_file
   [ -n "$init_from" ] && extra+=(--init-checkpoint "$init_from/${n}_${a}_s${s}/checkpoint.bin")
   "$BUILD_DIR/learner/mact_train" -c "$config" -a "$a" -s "$s" "${extra[@]}" -o "$dir" \

@@ -16,6 +16,8 @@ void read_discriminator_sections(common::FieldReader& root, EnergyModelConfig& e
   b.read("beta_min", solver.beta_min);
   b.read("learning_rate", solver.learning_rate);
   b.read("max_log_step", solver.max_log_step);
+  b.read("relative_tolerance", solver.relative_tolerance);
+  b.read("relative_learning_rate", solver.relative_learning_rate);
   b.finish();
 }
 
@@ -31,7 +33,10 @@ float DiscriminatorCore::step(const common::ContinuousTransitionBuffer& buffer, 
   last_loss_ = model_.train_step(t_);
   last_energy_ = model_.estimate_energy(t_, t1_, solver_.beta(), rng);
   ++steps_;
-  return solver_.update(last_energy_);
+  if (!solver_.config().relative()) return solver_.update(last_energy_);
+  // The reference: the same pairs mixed with eps ~ Uniform(0, 1).
+  last_reference_energy_ = model_.estimate_energy(t_, t1_, 1.0f, rng);
+  return solver_.update(last_energy_, last_reference_energy_);
 }
 
 }  // namespace mact::discriminator

@@ -36,6 +36,10 @@ class DiscriminatorCore {
 
   float beta() const { return solver_.beta(); }
   float last_energy() const { return last_energy_; }
+  /// E_1 of the last step's pairs (relative tolerance only, else 0).
+  float last_reference_energy() const { return last_reference_energy_; }
+  /// M of the last step (rho * E_1 in relative mode).
+  float tolerance() const { return solver_.effective_tolerance(); }
   float last_model_loss() const { return last_loss_; }
   std::int64_t steps() const { return steps_; }
   EnergyModel& model() { return model_; }
@@ -48,6 +52,7 @@ class DiscriminatorCore {
   int pairs_per_step_;
   common::TransitionBatch t_, t1_;
   float last_energy_ = 0.0f;
+  float last_reference_energy_ = 0.0f;
   float last_loss_ = 0.0f;
   std::int64_t steps_ = 0;
 };

@@ -20,10 +20,10 @@ int main(int argc, char** argv) {
   CLI::App app{"mact_discriminator: trains the energy model on mact/transitions, solves for beta\n"
                "(max beta s.t. E[energy] <= M) and publishes it on mact/beta. Reads the discriminator's\n"
                "keys of a training config (the same file the learner reads)."};
-  std::string config_path = "deploy/configs/train_10.yaml";
+  std::string config_path = "deploy/configs/reference_10.yaml";
   std::int64_t domain = -1;
   double max_seconds = 0.0;
-  app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
+  app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");
   app.add_option("--max-seconds", max_seconds, "stop after this long (0: until SIGINT/SIGTERM)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);

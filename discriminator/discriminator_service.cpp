@@ -109,7 +109,10 @@ void DiscriminatorService::run() {
   auto last_step = start;
   const auto min_step_interval = std::chrono::duration<double>(1.0 / sc.discriminator_steps_per_second);
 
-  spdlog::info("discriminator: tolerance M = {}, beta starts at {}, {}, domain {}", config_.solver.tolerance,
+  spdlog::info("discriminator: tolerance {}, beta starts at {}, {}, domain {}",
+               config_.solver.relative()
+                   ? fmt::format("M = {} x E[energy] of uniform mixes (relative)", config_.solver.relative_tolerance)
+                   : fmt::format("M = {}", config_.solver.tolerance),
                core.beta(), config_.adapt_beta ? "adapting" : "fixed (plain SAC or adapt_beta off)", sc.domain);
   while (!stop_.load()) {
     const auto now = Clock::now();
@@ -137,7 +140,7 @@ void DiscriminatorService::run() {
       beta_msg.version(++published_);
       beta_msg.mixup_beta(core.beta());
       beta_msg.measured_energy(core.last_energy());
-      beta_msg.tolerance(config_.solver.tolerance);
+      beta_msg.tolerance(core.tolerance());  // M, or rho * E_1 of the last step
       beta_msg.discriminator_step(static_cast<std::uint64_t>(core.steps()));
       beta_msg.stamp_ns(dds::now_ns());
       beta_writer.write(beta_msg);

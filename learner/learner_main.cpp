@@ -21,12 +21,12 @@ int main(int argc, char** argv) {
                "(mact/policy) and stats, evaluates into curve.csv and checkpoints into the output folder;\n"
                "resumes from <out>/learner_checkpoint.bin when it exists. SIGINT/SIGTERM: final evaluation,\n"
                "checkpoint, exit 0."};
-  std::string config_path = "deploy/configs/train_10.yaml";
+  std::string config_path = "deploy/configs/reference_10.yaml";
   std::string output_dir, algorithm;
   std::int64_t domain = -1, env_steps = -1, seed = -1, eval_every = -1, checkpoint_every = -1;
   bool ros2_names = false;
   double updates_per_env_step = -1.0;
-  app.add_option("-c,--config", config_path, "training YAML")->capture_default_str();
+  app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("-o,--out", output_dir, "override: output folder");
   app.add_option("-a,--algorithm", algorithm, "override: sac | mact");
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");

@@ -239,10 +239,11 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     if (run.progress_due(env_steps, m.updates, steps_per_second, updates_per_second)) {
       const SacStats& stats = learner.last_stats();
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  "
-                   "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.2e}",
+                   "q {:.2f}  alpha {:.4f}  entropy {:.2f}  beta {:.3f}  energy {:.2e}  M {:.2e}",
                    env_steps, 100.0 * static_cast<double>(env_steps) / static_cast<double>(config_.env_steps),
                    steps_per_second, updates_per_second, learner.buffer().size(), stats.mean_q,
-                   learner.sac().alpha(), stats.entropy, learner.beta(), m.discriminator.last_energy());
+                   learner.sac().alpha(), stats.entropy, learner.beta(), m.discriminator.last_energy(),
+                   m.discriminator.tolerance());
       const LearnerCounters& counters = learner.counters();
       if (counters.mixed_rows > 0 && (config_.mixup.max_reward_gap || config_.mixup.max_slot_jump)) {
         spdlog::info("          mixup guard rejected {:.2f}% of the samples (left unmixed)",

@@ -1,44 +1,36 @@
-# mact_train: MACT on the 10-agent scenario. Every key is optional; the
-# values here are the defaults of learner/local_trainer.h (sac.hidden_sizes:
-# the library default is 256 x 256; 128 x 128 is our measured choice).
-# Any config may start with `base: other.yaml` and hold only what it changes; a
-# `stages:` list runs stages one after another from one command, each from the
-# previous one's checkpoint (learner/training_stages.h, experiments/recipe_10.yaml).
-algorithm: mact               # sac | mact
-scenario: deploy/configs/scenario_10.yaml
-train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop
-seed: 1
-env_steps: 300000             # one env step = one step of one arena (10 agent transitions)
-num_arenas: 4
-warmup_env_steps: 2000        # uniform random actions first
-updates_per_env_step: 1.0     # SAC gradient steps per env step
-learning_starts: 5000         # transitions in the buffer before the first update
-eval_every: 10000             # env steps
-eval_episodes: 20             # fixed evaluation seeds, never used in training
-buffer_capacity: 1000000      # transitions
-discriminator_every: 4        # SAC updates per energy-model step and beta step
-progress_seconds: 10
+# MACT's measured recipe on 10 agents, the default of mact_train, mact_launch
+# (deploy/configs/cluster_10.yaml) and the README's first command
+# (docs/RESULTS.md, summary and section 14). Two stages on the reference
+# configuration (reference_10.yaml, the paper's single stage), run one after
+# another by one command, each from the previous one's checkpoint:
+#   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
+#   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml        (the same, as a local cluster)
+# 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
+# 2. 150k env steps with a contact cost before collisions, arrival ending the
+#    agent's episode (stop mode, as in evaluation).
+# Both stages tune beta under a RELATIVE tolerance: E[energy] of the mixes at
+# beta <= 0.5 x E[energy] of uniform mixes of the same pairs (beta ~ 0.3 on
+# any energy scale; the hand-found absolute M of Table 1's recipe,
+# experiments/recipe_10.yaml, are 2e-5 and 3e-6). Each stage is an overlay on
+# this file without `stages` (learner/training_stages.h); stage k writes
+# <output_dir>/<k>_<name>/, <output_dir>/curve.csv continues across the stages
+# (a `stage` column) and gets the last stage's policy.bin and checkpoint.bin.
+# After a Ctrl-C, --from-stage NAME reruns the stages from NAME on.
+base: deploy/configs/reference_10.yaml
 output_dir: runs/train_10
-sac:
-  hidden_sizes: [128, 128]     # measured: 128 trains ~3x faster per update than 256 (docs/BENCHMARKS.md)
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
-  # Not in the paper, off when absent (docs/RESULTS.md section 10):
-  # max_slot_jump: 0.25        # mix only pairs whose neighbour/obstacle slots hold the same objects (MACT's stage-2 recipe)
-  # max_reward_gap: 0.5        # pairs whose rewards differ by more are not mixed (did not help)
-energy_model:
-  # The discriminator's f(s,a) -> (s', r, d); the library default is the
-  # reference's 256 x 256. 128 x 128 makes MACT 1.2x faster per env step and,
-  # while beta stays at its bound of 1 (the measured energy is far below
-  # beta_solver.tolerance; docs/RESULTS.md), trains bit-identical policies:
-  # the learner's random draws do not depend on the energy model's width.
-  hidden_sizes: [128, 128]
+stages:
+  - name: stage1                # the paper's reward, continue mode
+    env_steps: 300000
+    mixup:
+      max_slot_jump: 0.25       # mix only pairs whose neighbour/obstacle slots hold the same objects
+    beta_solver:
+      relative_tolerance: 0.5
+  - name: stage2                # contact cost, stop mode, from stage1's checkpoint
+    scenario: deploy/configs/experiments/scenario_10_stage2.yaml
+    train_arrival_mode: stop
+    env_steps: 150000
+    warmup_env_steps: 0         # refill the buffer with the loaded policy, not random actions
+    mixup:
+      max_slot_jump: 0.25
+    beta_solver:
+      relative_tolerance: 0.5

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -163,6 +164,99 @@ TEST(BetaSolver, MeetsTheConstraintWithARealEnergyModel) {
   EXPECT_NEAR(mean_energy, config.tolerance, 0.2 * config.tolerance);
 }
 
+// Relative tolerance: E(beta) = scale * beta^2 and E_1 = scale; M_eff = rho * E_1
+// binds at beta* = sqrt(rho) whatever the energy's scale (the absolute M of
+// the reference never binds below 0.1; here it would need tuning per scale).
+TEST(BetaSolver, RelativeToleranceBindsOnEveryEnergyScale) {
+  for (const float scale : {1e-6f, 3e-5f, 1.0f, 1e4f}) {
+    BetaSolverConfig config;
+    config.relative_tolerance = 0.25f;
+    config.relative_learning_rate = 0.05f;
+    config.max_log_step = 0.05f;
+    BetaSolver solver(config);
+    for (int i = 0; i < 2000; ++i) solver.update(scale * solver.beta() * solver.beta(), scale);
+    EXPECT_NEAR(solver.beta(), 0.5f, 0.01f) << "scale " << scale;
+    EXPECT_NEAR(solver.effective_tolerance(), 0.25f * scale, 1e-6f * scale) << "scale " << scale;
+    EXPECT_EQ(solver.updates(), 2000);
+  }
+}
+
+TEST(BetaSolver, RelativeStepIsTheViolationOverTheTolerance) {
+  BetaSolverConfig config;
+  config.initial_beta = 0.5f;
+  config.relative_tolerance = 0.2f;
+  config.relative_learning_rate = 1e-3f;
+  // E = 2 M_eff: the violation (E - M) / M is 1, the step 1e-3 (below the clip).
+  for (const float reference : {1e-5f, 10.0f}) {
+    BetaSolver solver(config);
+    const float beta = solver.update(2.0f * 0.2f * reference, reference);
+    EXPECT_NEAR(std::log(beta), std::log(0.5f) - 1e-3f, 1e-6f) << reference;
+  }
+  // Default relative step: learning_rate * M of the hand-tuned absolute runs.
+  EXPECT_FLOAT_EQ(BetaSolverConfig{}.relative_learning_rate, 1e-3f);
+  // The absolute mode ignores the reference.
+  BetaSolverConfig absolute;
+  absolute.initial_beta = 0.5f;
+  BetaSolver a(absolute);
+  BetaSolver b(absolute);
+  EXPECT_EQ(a.update(0.3f, 123.0f), b.update(0.3f));
+  EXPECT_FLOAT_EQ(a.effective_tolerance(), absolute.tolerance);
+}
+
+TEST(BetaSolver, RelativeModeIgnoresAReferenceWithoutSignal) {
+  BetaSolverConfig config;
+  config.relative_tolerance = 0.3f;
+  BetaSolver solver(config);
+  const float before = solver.beta();
+  solver.update(1e-5f, 0.0f);
+  solver.update(1e-5f, -1.0f);
+  solver.update(1e-5f, std::numeric_limits<float>::quiet_NaN());
+  solver.update(std::numeric_limits<float>::infinity(), 1e-5f);
+  EXPECT_EQ(solver.beta(), before);
+  EXPECT_EQ(solver.rejected_measurements(), 4);
+  EXPECT_EQ(solver.updates(), 0);
+}
+
+TEST(BetaSolver, RelativeToleranceMeetsTheConstraintWithARealEnergyModel) {
+  common::Rng rng(3);
+  EnergyModelConfig model_config;
+  model_config.hidden_sizes = {32, 32};
+  EnergyModel model(model_config, 3, 2, rng);
+  std::uniform_real_distribution<float> uniform(-3.0f, 3.0f);
+  auto random_batch = [&](int n) {
+    common::TransitionBatch b;
+    b.resize(n, 3, 2);
+    for (int k = 0; k < n; ++k) {
+      for (int j = 0; j < 3; ++j) b.obs(k, j) = uniform(rng);
+      for (int j = 0; j < 2; ++j) b.action(k, j) = uniform(rng);
+    }
+    b.next_obs.setZero();
+    b.reward.setZero();
+    b.terminal.setZero();
+    return b;
+  };
+  const common::TransitionBatch t = random_batch(256);
+  const common::TransitionBatch t1 = random_batch(256);
+  BetaSolverConfig config;
+  config.relative_tolerance = 0.3f;
+  config.relative_learning_rate = 0.02f;
+  config.max_log_step = 0.05f;
+  BetaSolver solver(config);
+  for (int i = 0; i < 1500; ++i) {
+    const float e = estimate_energy(model, t, t1, solver.beta(), rng);
+    solver.update(e, estimate_energy(model, t, t1, 1.0f, rng));
+  }
+  EXPECT_LT(solver.beta(), 0.9f);
+  EXPECT_GT(solver.beta(), config.beta_min);
+  double mean_energy = 0.0;
+  double mean_reference = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    mean_energy += estimate_energy(model, t, t1, solver.beta(), rng);
+    mean_reference += estimate_energy(model, t, t1, 1.0f, rng);
+  }
+  EXPECT_NEAR(mean_energy / mean_reference, 0.3, 0.06);
+}
+
 TEST(BetaSolver, ConfigIsValidated) {
   BetaSolverConfig config;
   config.tolerance = 0.0f;
@@ -181,6 +275,20 @@ TEST(BetaSolver, ConfigIsValidated) {
   EXPECT_THROW(BetaSolver{config}, common::ConfigError);
   config = BetaSolverConfig{};
   config.max_log_step = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(BetaSolver{config}, common::ConfigError);
+  for (const float rho : {1.0f, -0.1f, std::numeric_limits<float>::quiet_NaN()}) {
+    config = BetaSolverConfig{};
+    config.relative_tolerance = rho;
+    try {
+      BetaSolver solver{config};
+      ADD_FAILURE() << "accepted relative_tolerance " << rho;
+    } catch (const common::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("relative_tolerance"), std::string::npos) << e.what();
+    }
+  }
+  config = BetaSolverConfig{};
+  config.relative_tolerance = 0.3f;
+  config.relative_learning_rate = 0.0f;
   EXPECT_THROW(BetaSolver{config}, common::ConfigError);
 }
 

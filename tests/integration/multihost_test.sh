@@ -26,7 +26,7 @@ two_hosts_up "$a" "$b" 10.77.$n "$work"; rc=$?
 [ $rc -eq 1 ] && { echo "multihost_test: SKIPPED: cannot create network namespaces here"; exit 77; }
 [ $rc -eq 0 ] || { echo "multihost_test: FAILED: setting up the two namespaces"; exit 1; }
 domain=64
-cfg=deploy/configs/train_10.yaml
+cfg=deploy/configs/reference_10.yaml
 ip netns exec "$a" fastdds discovery -i 0 -l 10.77.$n.1 -p 11811 > "$work/server.log" 2>&1 & pids="$pids $!"
 sleep 1
 # The actors make 20000 env steps each (8000 chunks in all): more than every

@@ -32,7 +32,7 @@ using process::testing::read_file;
 using process::testing::ScratchDir;
 
 const std::string kScenario = "deploy/configs/scenario_10.yaml";
-const std::string kTrainConfig = "deploy/configs/train_10.yaml";
+const std::string kTrainConfig = "deploy/configs/reference_10.yaml";
 const std::string kPpoConfig = "deploy/configs/train_ppo_10.yaml";
 
 struct Outcome {
@@ -141,7 +141,7 @@ TEST_F(PolicyFilesTest, EvaluateRefusesBadPolicyFilesNamingThem) {
 }
 
 TEST_F(PolicyFilesTest, TrainRefusesBadCheckpointsNamingThem) {
-  // A checkpoint as mact_train would write it for train_10.yaml.
+  // A checkpoint as mact_train would write it for reference_10.yaml.
   learner::SacConfig sac = learner::load_trainer_config(kTrainConfig).sac;
   sac.obs_spec_hash = spec_.hash();
   const std::string good = dir_.file("checkpoint.bin");

@@ -52,7 +52,7 @@ using std::chrono::seconds;
 namespace dds = common::dds;
 
 const std::string kBin = MACT_BINARY_DIR;
-const std::string kConfig = "deploy/configs/train_10.yaml";
+const std::string kConfig = "deploy/configs/reference_10.yaml";
 
 // The newest sample of a best-effort stats topic, and every policy version.
 class Observer {

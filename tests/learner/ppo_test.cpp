@@ -371,7 +371,7 @@ TEST(PpoConfigTest, ErrorsNameTheField) {
   EXPECT_EQ(loaded.ppo.epochs, 4);
   EXPECT_EQ(loaded.scenario.agents.num_agents, 5);
   EXPECT_TRUE(config_file_selects_ppo(good));
-  EXPECT_FALSE(config_file_selects_ppo("deploy/configs/train_5.yaml"));
+  EXPECT_FALSE(config_file_selects_ppo("deploy/configs/reference_5.yaml"));
   const std::string typo = write("typo.yaml", base + "ppo:\n  clip_rang: 0.1\n");
   expect_config_error([&] { load_ppo_trainer_config(typo); }, "clip_rang");
   const std::string bad = write("bad.yaml", base + "ppo:\n  clip_range: -0.1\n");

@@ -81,7 +81,7 @@ TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
 
 TEST(TrainerConfigFile, MixupRewardGapIsOptionalAndChecked) {
   // The shipped configs: absent in the reference recipe, 0.5 in its experiment.
-  const TrainerConfig reference = load_trainer_config("deploy/configs/train_10.yaml");
+  const TrainerConfig reference = load_trainer_config("deploy/configs/reference_10.yaml");
   EXPECT_FALSE(reference.mixup.max_reward_gap);
   EXPECT_FALSE(reference.mixup.max_slot_jump);
   const TrainerConfig gap = load_trainer_config(

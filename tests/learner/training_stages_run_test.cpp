@@ -53,7 +53,7 @@ class TrainingStagesRun : public ::testing::Test {
     std::ofstream(scenario_) << "base: deploy/configs/scenario_5.yaml\n"
                                 "arena:\n  obstacles: []\nagents:\n  num_agents: 2\nepisode:\n  max_steps: 200\n";
     config_ = dir_.file("staged.yaml");
-    std::ofstream(config_) << "base: deploy/configs/train_5.yaml\n"
+    std::ofstream(config_) << "base: deploy/configs/reference_5.yaml\n"
                               "scenario: " << scenario_ << "\n"
                               "output_dir: " << dir_.file("run") << "\n"
                               "seed: 5\nnum_arenas: 2\nwarmup_env_steps: 500\nlearning_starts: 500\n"

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -79,9 +80,9 @@ TEST(TrainingStagesTest, RecipeTenStagesAreTheTwoMeasuredConfigs) {
                   {"output_dir", "init_checkpoint"}, differences);
     EXPECT_TRUE(differences.empty()) << old_files[k] << ": " << ::testing::PrintToString(differences);
   }
-  // The comparison can fail: train_10.yaml itself is not stage 1.
+  // The comparison can fail: reference_10.yaml itself is not stage 1.
   std::vector<std::string> differences;
-  compare_trees(plan.stages[0].effective, common::load_yaml_file("deploy/configs/train_10.yaml"), "train_10",
+  compare_trees(plan.stages[0].effective, common::load_yaml_file("deploy/configs/reference_10.yaml"), "reference_10",
                 {"output_dir", "init_checkpoint"}, differences);
   EXPECT_GE(differences.size(), 3u) << ::testing::PrintToString(differences);
 
@@ -101,12 +102,81 @@ TEST(TrainingStagesTest, RecipeTenStagesAreTheTwoMeasuredConfigs) {
   EXPECT_EQ(second.init_checkpoint, "runs/experiments/recipe_10/0_stage1/checkpoint.bin");
 }
 
+// Table 1 as one config per method (deploy/configs/table1/): each stage is the
+// run behind the table - the old config file with the command line's
+// overrides - key by key, except output_dir and init_checkpoint.
+struct Table1Stage {
+  std::string old_file;
+  std::vector<std::pair<std::string, std::string>> command_line;  // e.g. -a sac, -n 600000
+};
+
+void expect_stages_are(const std::string& path, const std::vector<Table1Stage>& old_runs) {
+  const StagedTrainingPlan plan = load_training_stages(path);
+  ASSERT_EQ(plan.stages.size(), old_runs.size()) << path;
+  for (std::size_t k = 0; k < old_runs.size(); ++k) {
+    YAML::Node old = common::load_yaml_file(old_runs[k].old_file);
+    for (const auto& [key, value] : old_runs[k].command_line) old[key] = value;
+    std::vector<std::string> differences;
+    compare_trees(plan.stages[k].effective, old, path + ":" + plan.stages[k].name,
+                  {"output_dir", "init_checkpoint"}, differences);
+    EXPECT_TRUE(differences.empty()) << old_runs[k].old_file << ": " << ::testing::PrintToString(differences);
+    if (k > 0) {
+      EXPECT_EQ(plan.stages[k].config.init_checkpoint, plan.stages[k - 1].dir + "/checkpoint.bin");
+    }
+  }
+}
+
+TEST(TrainingStagesTest, TableOneIsOneConfigPerMethod) {
+  const std::string e = "deploy/configs/experiments/";
+  const Table1Stage mact_first{e + "train_10_tolerance_2e-5.yaml", {}};
+  expect_stages_are("deploy/configs/table1/mact_10.yaml",
+                    {mact_first, {e + "finetune_10_stage2_tolerance_3e-6_slot_guard.yaml", {}}});
+  expect_stages_are("deploy/configs/table1/mact_5.yaml",
+                    {mact_first, {e + "finetune_5_stage2_tolerance_3e-6_slot_guard.yaml", {}}});
+  // SAC: run_learning.sh's line (reference config, -a sac, 600k), then the
+  // second stage with -a sac (300k on both scenarios).
+  const Table1Stage sac_first{"deploy/configs/reference_10.yaml", {{"algorithm", "sac"}, {"env_steps", "600000"}}};
+  expect_stages_are("deploy/configs/table1/sac_10.yaml",
+                    {sac_first, {e + "finetune_10_stage2.yaml", {{"algorithm", "sac"}}}});
+  expect_stages_are("deploy/configs/table1/sac_5.yaml",
+                    {sac_first, {e + "finetune_5_stage2.yaml", {{"algorithm", "sac"}, {"env_steps", "300000"}}}});
+  // The check can fail: MACT's stage 2 is not SAC's.
+  YAML::Node sac_second = common::load_yaml_file(e + "finetune_10_stage2.yaml");
+  std::vector<std::string> differences;
+  compare_trees(load_training_stages("deploy/configs/table1/mact_10.yaml").stages[1].effective, sac_second, "mact",
+                {"output_dir", "init_checkpoint"}, differences);
+  EXPECT_GE(differences.size(), 2u) << ::testing::PrintToString(differences);
+}
+
+// The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
+TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithTheRelativeTolerance) {
+  for (const std::string n : {"10", "5"}) {
+    const StagedTrainingPlan plan = load_training_stages("deploy/configs/train_" + n + ".yaml");
+    ASSERT_EQ(plan.stages.size(), 2u) << n;
+    const TrainerConfig& first = plan.stages[0].config;
+    const TrainerConfig& second = plan.stages[1].config;
+    EXPECT_EQ(first.algorithm, Algorithm::kMact);
+    EXPECT_EQ(first.env_steps + second.env_steps, 450'000) << n;
+    EXPECT_EQ(first.scenario_path, "deploy/configs/scenario_10.yaml") << n;
+    EXPECT_EQ(second.scenario_path, "deploy/configs/experiments/scenario_" + n + "_stage2.yaml");
+    for (const TrainerConfig* c : {&first, &second}) {
+      EXPECT_TRUE(c->beta_solver.relative()) << n;
+      EXPECT_EQ(c->beta_solver.relative_tolerance, 0.5f) << n;
+      ASSERT_TRUE(c->mixup.max_slot_jump) << n;
+      EXPECT_EQ(*c->mixup.max_slot_jump, 0.25f) << n;
+    }
+    EXPECT_EQ(second.train_arrival_mode, common::ArrivalMode::kStop);
+    EXPECT_EQ(second.warmup_env_steps, 0);
+    EXPECT_EQ(second.init_checkpoint, "runs/train_" + n + "/0_stage1/checkpoint.bin");
+  }
+}
+
 class StagedConfigErrors : public ::testing::Test {
  protected:
   // Writes a staged config (train_5.yaml as base) with `stages_yaml` as its stages.
   std::string write(const std::string& stages_yaml) {
     const std::string path = dir_.file("staged_" + std::to_string(count_++) + ".yaml");
-    std::ofstream(path) << "base: deploy/configs/train_5.yaml\noutput_dir: " << dir_.file("out") << "\n"
+    std::ofstream(path) << "base: deploy/configs/reference_5.yaml\noutput_dir: " << dir_.file("out") << "\n"
                         << stages_yaml;
     return path;
   }
@@ -181,7 +251,9 @@ TEST_F(StagedConfigErrors, OverridesApplyToEveryStageAndAPlainReaderRefusesStage
   EXPECT_EQ(plan.stages[1].config.init_checkpoint, dir_.file("elsewhere") + "/0_a/checkpoint.bin");
 
   EXPECT_TRUE(config_file_has_stages(path));
-  EXPECT_FALSE(config_file_has_stages("deploy/configs/train_10.yaml"));
+  EXPECT_FALSE(config_file_has_stages("deploy/configs/reference_10.yaml"));
+  EXPECT_TRUE(config_file_has_stages("deploy/configs/train_10.yaml"));
+  EXPECT_TRUE(config_file_has_stages("deploy/configs/train_5.yaml"));
   try {
     load_trainer_config(path);
     ADD_FAILURE() << "load_trainer_config read a staged config";
