@@ -26,7 +26,10 @@ std::string scalar_string(const YAML::Node& node, const std::string& context) {
   return node.Scalar();
 }
 
-void write_effective_config(const TrainingStage& stage, const std::string& plan_path, int num_stages) {
+}  // namespace
+
+void write_effective_config(const TrainingStage& stage, const std::string& plan_path, int num_stages,
+                            const std::string& written_by) {
   const std::string path = stage.dir + "/config.yaml";
   std::ofstream file(path, std::ios::trunc);
   if (!file) throw common::ConfigError(path + ": cannot open for writing");
@@ -34,12 +37,29 @@ void write_effective_config(const TrainingStage& stage, const std::string& plan_
   out << stage.effective;
   file << "# The effective config of stage " << stage.index + 1 << " of " << num_stages << " ('"
        << stage.name << "') of " << plan_path << ",\n"
-       << "# written by mact_train; runs this stage alone: mact_train -c " << path << "\n"
+       << "# written by " << written_by << "; runs this stage alone: mact_train -c " << path << "\n"
        << out.c_str() << '\n';
   if (!file) throw common::ConfigError(path + ": write failed");
 }
 
-}  // namespace
+CurvePoint StageCurveOffsets::shifted(CurvePoint point) const {
+  point.env_steps += env_steps;
+  point.wall_seconds += wall_seconds;
+  point.updates += updates;
+  return point;
+}
+
+StageCurveOffsets append_stage_curve(CurveWriter& combined, const std::vector<CurvePoint>& points,
+                                     const std::string& stage, const StageCurveOffsets& offsets,
+                                     StageUpdateCount updates) {
+  for (const CurvePoint& p : points) combined.write(offsets.shifted(p), stage);
+  StageCurveOffsets next = offsets;
+  if (points.empty()) return next;
+  next.env_steps += points.back().env_steps;
+  next.wall_seconds += points.back().wall_seconds;
+  if (updates == StageUpdateCount::kFromZero) next.updates += points.back().updates;
+  return next;
+}
 
 int StagedTrainingPlan::stage_index(const std::string& name) const {
   std::string names;
@@ -180,25 +200,13 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
   fs::remove(plan_.output_dir + "/checkpoint.bin", ignored);
   CurveWriter curve(plan_.output_dir + "/curve.csv", false, true);
 
-  std::int64_t env_offset = 0;
-  std::int64_t updates_offset = 0;
-  double wall_offset = 0.0;
+  StageCurveOffsets offsets;
   for (int k = 0; k < first; ++k) {
-    const std::vector<CurvePoint>& points = earlier_curves[static_cast<std::size_t>(k)];
-    for (CurvePoint p : points) {
-      p.env_steps += env_offset;
-      p.wall_seconds += wall_offset;
-      p.updates += updates_offset;
-      curve.write(p, plan_.stages[static_cast<std::size_t>(k)].name);
-    }
-    if (!points.empty()) {
-      env_offset += points.back().env_steps;
-      updates_offset += points.back().updates;
-      wall_offset += points.back().wall_seconds;
-    }
+    offsets = append_stage_curve(curve, earlier_curves[static_cast<std::size_t>(k)],
+                                 plan_.stages[static_cast<std::size_t>(k)].name, offsets);
   }
   const auto start = std::chrono::steady_clock::now();
-  const double resumed_wall = wall_offset;
+  const double resumed_wall = offsets.wall_seconds;
 
   StagedRunResult result;
   for (int k = first; k < num_stages && !stop_requested_.load(); ++k) {
@@ -211,23 +219,20 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
     LocalTrainer trainer(stage.config);
     current_.store(&trainer);
     if (stop_requested_.load()) trainer.stop();
-    const double stage_wall_offset =
+    StageCurveOffsets stage_offsets = offsets;
+    stage_offsets.wall_seconds =
         resumed_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     CurvePoint last;
     trainer.run([&](const CurvePoint& p) {
       last = p;
-      CurvePoint combined = p;
-      combined.env_steps += env_offset;
-      combined.wall_seconds += stage_wall_offset;
-      combined.updates += updates_offset;
-      curve.write(combined, stage.name);
+      curve.write(stage_offsets.shifted(p), stage.name);
       if (on_point) on_point(k, p);
     });
     current_.store(nullptr);
     result.last_stage = k;
     result.last_stage_env_steps = last.env_steps;
-    env_offset += last.env_steps;
-    updates_offset += last.updates;
+    offsets.env_steps += last.env_steps;
+    offsets.updates += last.updates;
     if (last.env_steps < stage.config.env_steps) break;  // stopped inside this stage
   }
 
@@ -241,7 +246,7 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
                   fs::copy_options::overwrite_existing);
     spdlog::info("all {} stages done: {} env steps; wrote {}/curve.csv and copied stage '{}''s policy.bin, "
                  "checkpoint.bin there",
-                 num_stages, env_offset, plan_.output_dir, final_stage.name);
+                 num_stages, offsets.env_steps, plan_.output_dir, final_stage.name);
   }
   return result;
 }

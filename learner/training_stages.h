@@ -1,6 +1,7 @@
 #pragma once
 /// Training stages: one trainer config that holds several stages, run one
-/// after another by one command (mact_train), each starting from the previous
+/// after another by one command (mact_train; mact_launch runs one cluster per
+/// stage, deploy/tools/cluster_stages.h), each starting from the previous
 /// stage's checkpoint.
 ///
 ///   base: deploy/configs/train_10.yaml      # optional (common/util/yaml_fields.h)
@@ -71,6 +72,40 @@ bool config_file_has_stages(const std::string& path);
 /// stage after its own overlay - mact_train's command-line overrides - except
 /// `output_dir` (the run's folder) and `init_checkpoint` (the first stage's).
 StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Node& overrides = {});
+
+/// Writes <stage.dir>/config.yaml (the folder must exist): the stage's
+/// effective config under a comment naming the stage, `plan_path` and
+/// `written_by` (the program writing it). Throws ConfigError naming the file
+/// when it cannot be written.
+void write_effective_config(const TrainingStage& stage, const std::string& plan_path, int num_stages,
+                            const std::string& written_by = "mact_train");
+
+/// Where one stage's rows sit in a staged run's combined curve
+/// (<output_dir>/curve.csv): what the stages before it ran.
+struct StageCurveOffsets {
+  std::int64_t env_steps = 0;
+  double wall_seconds = 0.0;  ///< seconds
+  std::int64_t updates = 0;
+
+  /// `point`, counted from its stage's start, counted from the run's start.
+  CurvePoint shifted(CurvePoint point) const;
+};
+
+/// How a stage's own curve.csv counts updates.
+enum class StageUpdateCount {
+  kFromZero,        ///< from 0 at the stage's start (mact_train: LocalTrainer)
+  kFromCheckpoint,  ///< on from its init_checkpoint's update count (mact_learner): already the run's
+};
+
+/// Appends the rows of one stage's curve (`points`, stage-local counts as
+/// read_curve gives them) to `combined` (a CurveWriter made with
+/// stage_column), shifted by `offsets`, with `stage` in the stage column.
+/// Returns the next stage's offsets: `offsets` plus the last row's env steps
+/// and wall seconds, and its updates when they count kFromZero (`offsets`
+/// unchanged when `points` is empty).
+StageCurveOffsets append_stage_curve(CurveWriter& combined, const std::vector<CurvePoint>& points,
+                                     const std::string& stage, const StageCurveOffsets& offsets,
+                                     StageUpdateCount updates = StageUpdateCount::kFromZero);
 
 /// How a staged run ended.
 struct StagedRunResult {

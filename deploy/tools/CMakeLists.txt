@@ -4,10 +4,12 @@
 add_library(mact_cluster
   cluster_config.cpp
   cluster_launcher.cpp
+  # a staged training config: one cluster per stage (learner/training_stages.h)
+  cluster_stages.cpp
 )
 add_library(mact::cluster ALIAS mact_cluster)
 target_include_directories(mact_cluster PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mact_cluster PUBLIC mact::process mact::util spdlog::spdlog
+target_link_libraries(mact_cluster PUBLIC mact::process mact::util mact::local_trainer spdlog::spdlog
   PRIVATE mact_warnings)
 
 add_executable(mact_launch launch_main.cpp)

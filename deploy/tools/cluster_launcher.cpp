@@ -40,7 +40,7 @@ std::string how_stopped(const process::StopResult& result) {
 }  // namespace
 
 std::string default_progress_line(const ClusterStatus& status) {
-  return "cluster: " + std::to_string(status.running) + "/" + std::to_string(status.children) +
+  return (status.stage.empty() ? std::string() : status.stage + " | ") + "cluster: " + std::to_string(status.running) + "/" + std::to_string(status.children) +
          " running, " + std::to_string(status.restarts) + " restarts, up " +
          std::to_string(status.elapsed.count()) + " s";
 }
@@ -67,9 +67,11 @@ void ClusterLauncher::start() {
   }
 }
 
-int ClusterLauncher::run(const std::atomic<bool>& stop_requested, const std::atomic<bool>& hurry) {
+ClusterRunResult ClusterLauncher::run(const std::atomic<bool>& stop_requested,
+                                      const std::atomic<bool>& hurry) {
   Clock::time_point next_progress = Clock::now() + kProgressPeriod;
-  int exit_code = 0;
+  ClusterRunResult result;
+  bool learner_ended = false;
   while (!stop_requested.load()) {
     supervisor_.poll();
     const process::ChildInfo learner = *supervisor_.child("learner");
@@ -79,7 +81,8 @@ int ClusterLauncher::run(const std::atomic<bool>& stop_requested, const std::ato
       spdlog::log(clean ? spdlog::level::info : spdlog::level::err,
                   "the learner has ended ({}): stopping the cluster",
                   learner.last_status ? process::describe_status(*learner.last_status) : "?");
-      exit_code = clean ? 0 : 1;
+      result.learner_finished = clean;
+      learner_ended = true;
       break;
     }
     if (Clock::now() >= next_progress) {
@@ -88,12 +91,20 @@ int ClusterLauncher::run(const std::atomic<bool>& stop_requested, const std::ato
     }
     std::this_thread::sleep_for(kPollPeriod);
   }
-  if (stop_requested.load()) {
+  result.stop_requested = !learner_ended;
+  for (const process::ChildInfo& child : supervisor_.children()) {
+    const bool failed_exit = child.state == process::ChildState::kExited && child.last_status &&
+                             !process::exited_cleanly(*child.last_status);
+    if (child.name != "learner" && (child.state == process::ChildState::kGaveUp || failed_exit)) {
+      result.failed.push_back(child.name);
+    }
+  }
+  if (result.stop_requested) {
     spdlog::info("stopping: actors, then the discriminator, the learner last (up to {} s); "
                  "Ctrl-C again to kill at once", config_.learner.stop_grace_seconds);
   }
   stop_children(&hurry);
-  return exit_code;
+  return result;
 }
 
 void ClusterLauncher::stop_children(const std::atomic<bool>* hurry) {
@@ -105,6 +116,7 @@ void ClusterLauncher::stop_children(const std::atomic<bool>* hurry) {
 
 ClusterStatus ClusterLauncher::status() const {
   ClusterStatus status;
+  status.stage = stage_label_;
   status.elapsed = std::chrono::duration_cast<std::chrono::seconds>(Clock::now() - started_);
   status.details = supervisor_.children();
   status.children = static_cast<int>(status.details.size());

@@ -5,10 +5,16 @@ mact_add_test(NAME cluster_config_test SOURCES cluster_config_test.cpp
   LIBS mact::cluster LABEL unit TIMEOUT 60)
 target_compile_definitions(cluster_config_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Unit: a staged training config on the cluster (one cluster per stage, the
+# combined curve, the progress line's stage).
+mact_add_test(NAME cluster_stages_test SOURCES cluster_stages_test.cpp
+  LIBS mact::cluster LABEL unit TIMEOUT 60)
+target_compile_definitions(cluster_stages_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # Integration: the real mact_launch over stand-in children (fake_bin/, shell
-# scripts); no DDS.
+# scripts; staged runs included); no DDS.
 mact_add_test(NAME launch_test SOURCES launch_test.cpp
-  LIBS mact::process LABEL integration TIMEOUT 60)
+  LIBS mact::process mact::util LABEL integration TIMEOUT 120)
 target_compile_definitions(launch_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MACT_LAUNCH="$<TARGET_FILE:mact_launch>")
 add_dependencies(launch_test mact_launch)

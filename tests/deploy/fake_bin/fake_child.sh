@@ -1,9 +1,8 @@
-# Sourced by the stand-ins in fake_bin/*/ (tests/deploy/launch_test.cpp): $name
-# is set by the caller. Prints its pid and arguments, then sleeps until
-# SIGINT/SIGTERM, which it appends ("<name> INT") to $MACT_FAKE_EVENTS.
-echo "started pid=$$ args: $*"
+# Sourced by the stand-ins in fake_bin/*/ after ../fake_start.sh. Sleeps until
+# SIGINT/SIGTERM, which it appends ("<name> INT") to $MACT_FAKE_EVENTS; appends
+# "<name> ready" once its traps are set.
 stop() {
-  [ -n "${MACT_FAKE_EVENTS:-}" ] && echo "$name $1" >> "$MACT_FAKE_EVENTS"
+  event "$name $1"
   kill "$sleeper" 2> /dev/null
   exit 0
 }
@@ -13,4 +12,6 @@ sleep 120 &
 sleeper=$!
 echo "sleeper pid=$sleeper"
 echo "ready"
+event "$name ready"
 wait "$sleeper"
+exit 0
