@@ -3,37 +3,13 @@
 # -0.35) and trains 300k more env steps with c_collision = -1.0, so that a
 # step in a danger state never pays (progress is at most 0.45 per step).
 # From scratch, -1.0 never learns to cross (section 6b); here the policy
-# already crosses. Pick the start with --init-checkpoint, e.g.
+# already crosses. Changes the scenario (scenario_10_collision_1.yaml) and
+# warmup_env_steps; everything else is deploy/configs/reference_10.yaml.
+# The config names no start: give it with --init-checkpoint (without it the
+# run starts from fresh networks), e.g.
 #   build/learner/mact_train -c deploy/configs/experiments/finetune_10_collision_1.yaml \
 #     -a mact -s 1 --init-checkpoint runs/long/10_mact_s1/checkpoint.bin -o runs/finetune/10_mact_s1
-algorithm: mact
-scenario: deploy/configs/experiments/scenario_10_collision_1.yaml
-train_arrival_mode: continue
-init_checkpoint: runs/long/10_mact_s1/checkpoint.bin
-seed: 1
-env_steps: 300000
-num_arenas: 4
-warmup_env_steps: 0           # refill the buffer with the loaded policy, not random actions
-updates_per_env_step: 1.0
-learning_starts: 5000
-eval_every: 10000
-eval_episodes: 20
-buffer_capacity: 1000000
-discriminator_every: 4
-progress_seconds: 10
-output_dir: runs/finetune/10_mact_s1
-sac:
-  hidden_sizes: [128, 128]
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0            # replaced by the checkpoint's alpha
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
-energy_model:
-  hidden_sizes: [128, 128]
+base: deploy/configs/reference_10.yaml
+scenario: deploy/configs/experiments/scenario_10_collision_1.yaml  # EXPERIMENT: c_collision -1.0
+warmup_env_steps: 0           # EXPERIMENT: refill the buffer with the loaded policy, not random actions
+output_dir: runs/experiments/finetune_10_collision_1

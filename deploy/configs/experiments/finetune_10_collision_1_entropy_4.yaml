@@ -6,38 +6,12 @@
 # -0.35) and trains 300k more env steps with c_collision = -1.0, so that a
 # step in a danger state never pays (progress is at most 0.45 per step).
 # From scratch, -1.0 never learns to cross (section 6b); here the policy
-# already crosses. Pick the start with --init-checkpoint, e.g.
+# already crosses. Changes sac.target_entropy only; everything else is
+# finetune_10_collision_1.yaml. The config names no start: give it with
+# --init-checkpoint (without it the run starts from fresh networks), e.g.
 #   build/learner/mact_train -c deploy/configs/experiments/finetune_10_collision_1_entropy_4.yaml \
 #     -a mact -s 1 --init-checkpoint runs/long/10_mact_s1/checkpoint.bin -o runs/finetune_entropy_4/10_mact_s1
-algorithm: mact
-scenario: deploy/configs/experiments/scenario_10_collision_1.yaml
-train_arrival_mode: continue
-init_checkpoint: runs/long/10_mact_s1/checkpoint.bin
-seed: 1
-env_steps: 300000
-num_arenas: 4
-warmup_env_steps: 0           # refill the buffer with the loaded policy, not random actions
-updates_per_env_step: 1.0
-learning_starts: 5000
-eval_every: 10000
-eval_episodes: 20
-buffer_capacity: 1000000
-discriminator_every: 4
-progress_seconds: 10
-output_dir: runs/finetune_entropy_4/10_mact_s1
+base: deploy/configs/experiments/finetune_10_collision_1.yaml
+output_dir: runs/experiments/finetune_10_collision_1_entropy_4
 sac:
-  hidden_sizes: [128, 128]
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0            # replaced by the checkpoint's alpha
   target_entropy: -4.0          # EXPERIMENT: the default is -dim(A) = -2
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
-energy_model:
-  hidden_sizes: [128, 128]

@@ -1,42 +1,13 @@
-# Probe (docs/RESULTS.md section 7c): finetune_10_stage2.yaml with scenario_10_stage2_margin_0.02.yaml.
-# Experiment (docs/RESULTS.md section 7): the second training stage. Starts
-# from the checkpoint of a 600k-env-step run with the paper's reward and
-# trains 300k more env steps with scenario_10_stage2_margin_0.02.yaml's reward, in stop
-# mode: c_collision -1.0, a proximity cost before contact, and arrival ending
-# the agent's episode with r_arrival 5.0 (= 0.05 / (1 - gamma), the value the
-# critic learned for staying inside in continue mode). Stop mode is also how
-# evaluation and the robots treat an arrived agent. Pick the start with
-# --init-checkpoint, e.g.
-#   build/learner/mact_train -c deploy/configs/experiments/finetune_10_stage2.yaml \
-#     -a mact -s 1 --init-checkpoint runs/long/10_mact_s1/checkpoint.bin -o runs/stage2/10_mact_s1
-algorithm: mact
-scenario: deploy/configs/experiments/scenario_10_stage2_margin_0.02.yaml
-train_arrival_mode: stop     # arrival ends the agent's episode (terminal), as in evaluation
-init_checkpoint: runs/long/10_mact_s1/checkpoint.bin
-seed: 1
-env_steps: 300000
-num_arenas: 4
-warmup_env_steps: 0           # refill the buffer with the loaded policy, not random actions
-updates_per_env_step: 1.0
-learning_starts: 5000
-eval_every: 10000
-eval_episodes: 20
-buffer_capacity: 1000000
-discriminator_every: 4
-progress_seconds: 10
-output_dir: runs/stage2/10_mact_s1
-sac:
-  hidden_sizes: [128, 128]
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0            # replaced by the checkpoint's alpha
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
-energy_model:
-  hidden_sizes: [128, 128]
+# Probe (docs/RESULTS.md section 7c): finetune_10_stage2.yaml with scenario_10_stage2_margin_0.02.yaml
+# (a 0.02 m proximity band instead of 0.04 m). The second training stage (section 7):
+# starts from the checkpoint of a 600k-env-step run with the paper's reward and
+# trains 300k more env steps in stop mode with c_collision -1.0, a proximity cost
+# before contact, and arrival ending the agent's episode with r_arrival 5.0.
+# Changes the scenario only; everything else is finetune_10_stage2.yaml.
+# The config names no start: give it with --init-checkpoint (without it the
+# run starts from fresh networks), e.g.
+#   build/learner/mact_train -c deploy/configs/experiments/finetune_10_stage2_margin_0.02.yaml \
+#     -a mact -s 1 --init-checkpoint runs/long/10_mact_s1/checkpoint.bin
+base: deploy/configs/experiments/finetune_10_stage2.yaml
+scenario: deploy/configs/experiments/scenario_10_stage2_margin_0.02.yaml  # EXPERIMENT: a 0.02 m proximity band instead of 0.04 m
+output_dir: runs/experiments/finetune_10_stage2_margin_0.02

@@ -1,17 +1,18 @@
 # MACT's measured recipe on 10 agents (docs/RESULTS.md section 10) as ONE
-# config: train_10.yaml plus two stages, run by one command:
+# config: the reference configuration (reference_10.yaml) plus two stages, run
+# by one command:
 #   build/learner/mact_train -c deploy/configs/experiments/recipe_10.yaml -s 1 -o runs/recipe_10/10_mact_s1
 # Stage 1 = train_10_tolerance_2e-5_slot_guard.yaml, stage 2 =
 # finetune_10_stage2_tolerance_3e-6_slot_guard.yaml started from stage 1's
 # checkpoint (tests/learner/training_stages_test.cpp checks that each stage's
 # effective config equals that file key by key, except output_dir and
 # init_checkpoint). Each stage is an overlay on this file without `stages`
-# (not on the previous stage): it lists everything it changes from train_10.
+# (not on the previous stage): it lists everything it changes from reference_10.
 # Each stage writes <output_dir>/<k>_<name>/ (config.yaml = what it ran);
 # <output_dir>/curve.csv continues across stages (a trailing `stage` column)
 # and gets the last stage's policy.bin and checkpoint.bin. After a Ctrl-C,
 # --from-stage NAME reruns the stages from NAME on.
-base: deploy/configs/train_10.yaml
+base: deploy/configs/reference_10.yaml
 output_dir: runs/experiments/recipe_10
 stages:
   - name: stage1                # the paper's reward, continue mode, 600k env steps

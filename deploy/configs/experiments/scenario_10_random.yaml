@@ -1,7 +1,8 @@
 # Training scenario with a new random arena every episode (issue 12): 10
 # robots, 3-7 cylinders of 0.05-0.15 m radius, starts and goals on the
 # circle crossing (with the training jitter), as random pairs or as head-on
-# swaps. Everything else is deploy/configs/scenario_10.yaml.
+# swaps (start and goal at least scenario_10.yaml's min_start_goal_distance,
+# 1 m, apart). Everything else is deploy/configs/scenario_10.yaml.
 base: deploy/configs/scenario_10.yaml
 arena:
   random:
@@ -9,4 +10,3 @@ arena:
     obstacles: [3, 7]               # cylinders per episode, inclusive
     obstacle_radius: [0.05, 0.15]   # m, inclusive
     layouts: [circle, pairs, swap]  # drawn uniformly per episode
-    min_start_goal_distance: 1.0    # m; pairs and swap

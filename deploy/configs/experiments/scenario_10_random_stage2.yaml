@@ -8,4 +8,3 @@ arena:
     obstacles: [3, 7]
     obstacle_radius: [0.05, 0.15]
     layouts: [circle, pairs, swap]
-    min_start_goal_distance: 1.0

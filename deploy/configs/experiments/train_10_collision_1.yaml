@@ -1,29 +1,9 @@
-# Experiment (docs/RESULTS.md): train_10.yaml with c_collision = -1.0 in the scenario.
-algorithm: mact               # sac | mact
-scenario: deploy/configs/experiments/scenario_10_collision_1.yaml
-train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop
-seed: 1
-env_steps: 300000             # one env step = one step of one arena (10 agent transitions)
-num_arenas: 4
-warmup_env_steps: 2000        # uniform random actions first
-updates_per_env_step: 1.0     # SAC gradient steps per env step
-learning_starts: 5000         # transitions in the buffer before the first update
-eval_every: 10000             # env steps
-eval_episodes: 20             # fixed evaluation seeds, never used in training
-buffer_capacity: 1000000      # transitions
-discriminator_every: 4        # SAC updates per energy-model step and beta step
-progress_seconds: 10
+# Experiment (docs/RESULTS.md): the reference configuration with c_collision = -1.0 in
+# the scenario (scenario_10_collision_1.yaml). This run was measured with the
+# energy model's library default, 256 x 256, kept here; everything else is
+# deploy/configs/reference_10.yaml.
+base: deploy/configs/reference_10.yaml
+scenario: deploy/configs/experiments/scenario_10_collision_1.yaml  # EXPERIMENT: c_collision -1.0
 output_dir: runs/experiments/train_10_collision_1
-sac:
-  hidden_sizes: [128, 128]     # measured: 128 trains ~3x faster per update than 256 (docs/BENCHMARKS.md)
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
+energy_model:
+  hidden_sizes: [256, 256]    # as measured (the library default); reference_10.yaml uses 128 x 128

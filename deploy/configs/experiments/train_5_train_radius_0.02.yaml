@@ -1,37 +1,6 @@
-# Experiment (docs/RESULTS.md): train_5.yaml trained with a 0.02 m arrival radius
+# Experiment (docs/RESULTS.md): the 5-agent reference configuration trained with a 0.02 m arrival radius
 # (evaluate the result with deploy/configs/scenario_5.yaml, 0.03 m).
-algorithm: mact               # sac | mact
-scenario: deploy/configs/experiments/scenario_5_train_radius_0.02.yaml  # its in-training evaluation also uses 0.02 m
-train_arrival_mode: continue  # training arenas: continue (eq. 5, r_arrival every step inside) | stop
-seed: 1
-env_steps: 300000             # one env step = one step of one arena (5 agent transitions)
-num_arenas: 4
-warmup_env_steps: 2000        # uniform random actions first
-updates_per_env_step: 1.0     # SAC gradient steps per env step
-learning_starts: 5000         # transitions in the buffer before the first update
-eval_every: 10000             # env steps
-eval_episodes: 20             # fixed evaluation seeds, never used in training
-buffer_capacity: 1000000      # transitions
-discriminator_every: 4        # SAC updates per energy-model step and beta step
-progress_seconds: 10
+# Changes the scenario only; everything else is deploy/configs/reference_5.yaml.
+base: deploy/configs/reference_5.yaml
+scenario: deploy/configs/experiments/scenario_5_train_radius_0.02.yaml  # EXPERIMENT: its in-training evaluation also uses 0.02 m
 output_dir: runs/experiments/train_5_train_radius_0.02
-sac:
-  hidden_sizes: [128, 128]     # measured: 128 trains ~3x faster per update than 256 (docs/BENCHMARKS.md)
-  actor_learning_rate: 3.0e-4
-  critic_learning_rate: 3.0e-4
-  alpha_learning_rate: 3.0e-4
-  gamma: 0.99
-  tau: 0.005
-  batch_size: 256
-  initial_alpha: 1.0
-mixup:
-  enabled: true
-  initial_beta: 1.0
-  adapt_beta: true
-energy_model:
-  # The discriminator's f(s,a) -> (s', r, d); the library default is the
-  # reference's 256 x 256. 128 x 128 makes MACT 1.2x faster per env step and,
-  # while beta stays at its bound of 1 (the measured energy is far below
-  # beta_solver.tolerance; docs/RESULTS.md), trains bit-identical policies:
-  # the learner's random draws do not depend on the energy model's width.
-  hidden_sizes: [128, 128]
