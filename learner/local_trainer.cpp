@@ -184,6 +184,8 @@ LocalTrainer::LocalTrainer(const TrainerConfig& config) : config_(config) {
 LocalTrainer::~LocalTrainer() = default;
 
 const Sac& LocalTrainer::sac() const { return impl_->learner.sac(); }
+const LearnerCounters& LocalTrainer::learner_counters() const { return impl_->learner.counters(); }
+const discriminator::DiscriminatorCore& LocalTrainer::discriminator() const { return impl_->discriminator; }
 
 void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;

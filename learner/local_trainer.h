@@ -16,6 +16,7 @@
 #include "common/dds/service_config.h"
 #include "common/sim/scenario_config.h"
 #include "discriminator/beta_solver.h"
+#include "discriminator/discriminator_core.h"
 #include "discriminator/energy_model.h"
 #include "learner/learner_core.h"
 #include "learner/learning_curve.h"
@@ -112,6 +113,10 @@ class LocalTrainer {
   void stop() { stop_requested_.store(true); }
 
   const Sac& sac() const;
+  /// The learner's counters (mixup rows and those the guard left unmixed).
+  const LearnerCounters& learner_counters() const;
+  /// The energy model and beta solver (beta, last energy, effective M, steps).
+  const discriminator::DiscriminatorCore& discriminator() const;
 
  private:
   struct Impl;

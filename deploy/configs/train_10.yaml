@@ -8,10 +8,11 @@
 # 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
 # 2. 150k env steps with a contact cost before collisions, arrival ending the
 #    agent's episode (stop mode, as in evaluation).
-# Both stages tune beta under a RELATIVE tolerance: E[energy] of the mixes at
-# beta <= 0.5 x E[energy] of uniform mixes of the same pairs (beta ~ 0.3 on
-# any energy scale; the hand-found absolute M of Table 1's recipe,
-# experiments/recipe_10.yaml, are 2e-5 and 3e-6). Each stage is an overlay on
+# Both stages tune beta under an absolute tolerance that binds on this energy
+# scale (M = 2e-5, then 3e-6, as Table 1's recipe; the relative tolerance,
+# beta_solver.relative_tolerance, did not reproduce them at 0.5: section 14).
+# The stages are Table 1's recipe with the slot guard in both (section 10b),
+# shortened from 600k + 300k env steps (experiments/recipe_10.yaml). Each stage is an overlay on
 # this file without `stages` (learner/training_stages.h); stage k writes
 # <output_dir>/<k>_<name>/, <output_dir>/curve.csv continues across the stages
 # (a `stage` column) and gets the last stage's policy.bin and checkpoint.bin.
@@ -24,7 +25,8 @@ stages:
     mixup:
       max_slot_jump: 0.25       # mix only pairs whose neighbour/obstacle slots hold the same objects
     beta_solver:
-      relative_tolerance: 0.5
+      tolerance: 2.0e-5         # M that binds on this energy scale (the reference 0.1 never does)
+      learning_rate: 50.0       # learning_rate * M = 1e-3, the reference's relative step
   - name: stage2                # contact cost, stop mode, from stage1's checkpoint
     scenario: deploy/configs/experiments/scenario_10_stage2.yaml
     train_arrival_mode: stop
@@ -33,4 +35,5 @@ stages:
     mixup:
       max_slot_jump: 0.25
     beta_solver:
-      relative_tolerance: 0.5
+      tolerance: 3.0e-6
+      learning_rate: 300.0

@@ -5,7 +5,7 @@
 #   build/learner/mact_train -c deploy/configs/train_5.yaml -s 1 -o runs/train_5_s1
 # 1. 300k env steps of the paper's reward on 10 agents (continue mode), slot guard;
 # 2. 150k env steps on 5 agents with a contact cost, stop mode.
-# Both stages tune beta under the relative tolerance of train_10.yaml. Stage
+# Both stages tune beta as train_10.yaml's (M = 2e-5, then 3e-6). Stage
 # layout, curves and --from-stage as in train_10.yaml.
 base: deploy/configs/reference_5.yaml
 output_dir: runs/train_5
@@ -16,7 +16,8 @@ stages:
     mixup:
       max_slot_jump: 0.25
     beta_solver:
-      relative_tolerance: 0.5
+      tolerance: 2.0e-5         # M that binds on this energy scale (the reference 0.1 never does)
+      learning_rate: 50.0       # learning_rate * M = 1e-3, the reference's relative step
   - name: stage2                # 5 agents, contact cost, stop mode, from stage1's checkpoint
     scenario: deploy/configs/experiments/scenario_5_stage2.yaml
     train_arrival_mode: stop
@@ -25,4 +26,5 @@ stages:
     mixup:
       max_slot_jump: 0.25
     beta_solver:
-      relative_tolerance: 0.5
+      tolerance: 3.0e-6
+      learning_rate: 300.0

@@ -149,7 +149,7 @@ TEST(TrainingStagesTest, TableOneIsOneConfigPerMethod) {
 }
 
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
-TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithTheRelativeTolerance) {
+TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
   for (const std::string n : {"10", "5"}) {
     const StagedTrainingPlan plan = load_training_stages("deploy/configs/train_" + n + ".yaml");
     ASSERT_EQ(plan.stages.size(), 2u) << n;
@@ -159,9 +159,12 @@ TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithTheRelativeTolerance) {
     EXPECT_EQ(first.env_steps + second.env_steps, 450'000) << n;
     EXPECT_EQ(first.scenario_path, "deploy/configs/scenario_10.yaml") << n;
     EXPECT_EQ(second.scenario_path, "deploy/configs/experiments/scenario_" + n + "_stage2.yaml");
+    EXPECT_EQ(first.beta_solver.tolerance, 2.0e-5f);
+    EXPECT_EQ(second.beta_solver.tolerance, 3.0e-6f);
+    EXPECT_EQ(first.beta_solver.learning_rate, 50.0f);
+    EXPECT_EQ(second.beta_solver.learning_rate, 300.0f);
     for (const TrainerConfig* c : {&first, &second}) {
-      EXPECT_TRUE(c->beta_solver.relative()) << n;
-      EXPECT_EQ(c->beta_solver.relative_tolerance, 0.5f) << n;
+      EXPECT_FALSE(c->beta_solver.relative()) << n;
       ASSERT_TRUE(c->mixup.max_slot_jump) << n;
       EXPECT_EQ(*c->mixup.max_slot_jump, 0.25f) << n;
     }
