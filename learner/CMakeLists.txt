@@ -15,27 +15,24 @@ add_library(mact_local_trainer
   local_trainer.cpp
   training_run.cpp
   learning_curve.cpp
+  # PPO with parameter sharing (baseline of the paper's Table 1): update + in-process
+  # trainer (algorithm: ppo); here because a staged config's stages run either trainer
+  ppo.cpp
+  ppo_trainer.cpp
   # stages: in one config, run one after another (mact_train)
   training_stages.cpp
 )
 add_library(mact::local_trainer ALIAS mact_local_trainer)
 target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor mact::dds_messages
-  mact::sim spdlog::spdlog PRIVATE mact_warnings)
+  mact::sim mact::nn mact::util spdlog::spdlog PRIVATE mact_warnings)
 
 add_executable(mact_train train_main.cpp)
 target_link_libraries(mact_train PRIVATE mact::local_trainer CLI11::CLI11 mact_warnings)
 
-# PPO with parameter sharing (baseline of the paper's Table 1): update
-# library + in-process trainer; linked into mact_train (algorithm: ppo).
-add_library(mact_ppo
-  ppo.cpp
-  ppo_trainer.cpp
-)
+# mact::ppo: the name PPO's users link (its sources are in mact_local_trainer).
+add_library(mact_ppo INTERFACE)
 add_library(mact::ppo ALIAS mact_ppo)
-target_include_directories(mact_ppo PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mact_ppo PUBLIC mact::local_trainer mact::actor mact::sim mact::nn mact::util
-  spdlog::spdlog PRIVATE mact_warnings)
-target_link_libraries(mact_train PRIVATE mact::ppo)
+target_link_libraries(mact_ppo INTERFACE mact::local_trainer)
 
 # The learner process: LearnerCore + RateLimiter + DDS (learner_service.cpp is its adapter).
 add_library(mact_learner_service learner_service.cpp rate_limiter.cpp)

@@ -34,8 +34,15 @@ void PpoTrainerConfig::validate() const {
 }
 
 PpoTrainerConfig load_ppo_trainer_config(const std::string& path) {
+  return read_ppo_trainer_config(common::load_yaml_file(path), path);
+}
+
+PpoTrainerConfig read_ppo_trainer_config(const YAML::Node& root, const std::string& path) {
+  if (root.IsMap() && root["stages"]) {
+    throw common::ConfigError(path + ".stages: a staged config is run by mact_train (learner/training_stages.h); "
+                              "each stage's effective config is <output_dir>/<k>_<name>/config.yaml");
+  }
   PpoTrainerConfig config;
-  const YAML::Node root = common::load_yaml_file(path);
   common::FieldReader reader(root, path);
   std::string algorithm = "ppo";
   reader.read("algorithm", algorithm);

@@ -10,6 +10,8 @@
 /// at rollout boundaries: an agent's episode continues into the next rollout
 /// and the segment end bootstraps from V(obs).
 
+#include <yaml-cpp/yaml.h>
+
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -53,8 +55,10 @@ struct PpoTrainerConfig {
   std::string output_dir = "runs/ppo_latest";
   /// Empty (default): fresh networks. Otherwise the checkpoint.bin of an
   /// earlier PPO run with the same sizes and observation spec: policy, value
-  /// network and Adam states continue from it (a second training stage, as
-  /// TrainerConfig::init_checkpoint). Env steps and the curve count from 0.
+  /// network, Adam states, RNG and gradient-step count continue from it (a
+  /// second training stage, as TrainerConfig::init_checkpoint; a staged
+  /// config's later stages start so, learner/training_stages.h). Env steps
+  /// count from 0; the curve's `updates` go on from the checkpoint's count.
   std::string init_checkpoint;
 
   PpoConfig ppo;
@@ -67,6 +71,12 @@ struct PpoTrainerConfig {
 /// them; `algorithm`, if present, must be "ppo"), loads the scenario it names
 /// and validates everything.
 PpoTrainerConfig load_ppo_trainer_config(const std::string& path);
+
+/// The same from a YAML tree already loaded (e.g. one stage's merged config,
+/// learner/training_stages.h); `context` names it in errors ("file.yaml",
+/// "file.yaml:stages[1] (stage2)"). A tree holding `stages:` is refused:
+/// stages are expanded by load_training_stages, not read as one config.
+PpoTrainerConfig read_ppo_trainer_config(const YAML::Node& root, const std::string& context);
 
 /// True when the YAML file at `path` has `algorithm: ppo` (throws
 /// ConfigError if the file cannot be read). Lets mact_train dispatch.

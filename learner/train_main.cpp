@@ -2,7 +2,7 @@
 // one process). See learner/local_trainer.h and docs/RESULTS.md; PPO (a
 // baseline) runs learner/ppo_trainer.h when the config says algorithm: ppo
 // (docs/PPO.md). A config with `stages:` runs its stages one after another
-// (learner/training_stages.h).
+// (learner/training_stages.h), SAC/MACT stages or PPO ones.
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
@@ -114,9 +114,10 @@ int main(int argc, char** argv) {
   CLI::App app{"mact_train: train SAC, MACT (SAC + continuous transitions) or PPO in one process.\n"
                "A config with algorithm: ppo (deploy/configs/train_ppo_*.yaml) runs the PPO\n"
                "trainer. Writes curve.csv, policy.bin and checkpoint.bin into the output folder.\n"
-               "A config with stages: (learner/training_stages.h) runs them one after another,\n"
-               "each from the previous one's checkpoint, into <out>/<k>_<name>/; the overrides\n"
-               "below then apply to every stage (--init-checkpoint: to the first)."};
+               "A config with stages: (learner/training_stages.h; SAC/MACT or PPO stages) runs\n"
+               "them one after another, each from the previous one's checkpoint, into\n"
+               "<out>/<k>_<name>/; the overrides below then apply to every stage\n"
+               "(--init-checkpoint: to the first)."};
   std::string config_path = "deploy/configs/train_10.yaml";
   std::string algorithm;
   std::string from_stage;

@@ -26,6 +26,46 @@ std::string scalar_string(const YAML::Node& node, const std::string& context) {
   return node.Scalar();
 }
 
+// A stage runs PPO when its effective config says `algorithm: ppo`; anything
+// else (no key, sac, mact, a bad value) is read_trainer_config's to judge.
+bool selects_ppo(const YAML::Node& effective) {
+  const YAML::Node algorithm = effective["algorithm"];
+  return algorithm && algorithm.IsScalar() && algorithm.Scalar() == "ppo";
+}
+
+std::string algorithm_of(const YAML::Node& effective) {
+  const YAML::Node algorithm = effective["algorithm"];
+  return algorithm && algorithm.IsScalar() ? algorithm.Scalar() : to_string(TrainerConfig{}.algorithm);
+}
+
+// The fields a PPO stage shares with a SAC/MACT one (TrainingStage::config).
+TrainerConfig shared_fields(const PpoTrainerConfig& ppo) {
+  TrainerConfig config;
+  config.scenario_path = ppo.scenario_path;
+  config.scenario = ppo.scenario;
+  config.train_arrival_mode = ppo.train_arrival_mode;
+  config.seed = ppo.seed;
+  config.env_steps = ppo.env_steps;
+  config.num_arenas = ppo.num_arenas;
+  config.eval_every = ppo.eval_every;
+  config.eval_episodes = ppo.eval_episodes;
+  config.progress_seconds = ppo.progress_seconds;
+  config.output_dir = ppo.output_dir;
+  config.init_checkpoint = ppo.init_checkpoint;
+  return config;
+}
+
+// Runs one stage's trainer, stoppable through `current` while it runs.
+template <typename Trainer>
+void run_stoppable(Trainer& trainer, std::atomic<Trainer*>& current, const std::atomic<bool>& stop_requested,
+                   const std::function<void()>& before_run, const std::function<void(const CurvePoint&)>& on_point) {
+  current.store(&trainer);
+  if (stop_requested.load()) trainer.stop();
+  before_run();
+  trainer.run(on_point);
+  current.store(nullptr);
+}
+
 }  // namespace
 
 void write_effective_config(const TrainingStage& stage, const std::string& plan_path, int num_stages,
@@ -151,8 +191,21 @@ StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Nod
     } else if (!first_init_checkpoint.empty()) {
       stage.effective["init_checkpoint"] = first_init_checkpoint;
     }
+    const bool ppo = selects_ppo(stage.effective);
+    if (k > 0 && ppo != plan.stages.front().ppo.has_value()) {
+      const TrainingStage& first = plan.stages.front();
+      throw common::ConfigError(where + ".algorithm = '" + algorithm_of(stage.effective) + "': stage 0 (" +
+                                first.name + ") runs " + (first.ppo ? "ppo" : algorithm_of(first.effective)) +
+                                "; the stages of one file are all PPO stages or none (a PPO checkpoint "
+                                "does not start SAC or MACT, nor the other way round)");
+    }
     try {
-      stage.config = read_trainer_config(stage.effective, where);
+      if (ppo) {
+        stage.ppo = read_ppo_trainer_config(stage.effective, where);
+        stage.config = shared_fields(*stage.ppo);
+      } else {
+        stage.config = read_trainer_config(stage.effective, where);
+      }
     } catch (const common::ConfigError& e) {
       // Range checks name "trainer.<field>" (or the scenario file): say which stage.
       const std::string message = e.what();
@@ -171,6 +224,7 @@ StagedTrainer::StagedTrainer(StagedTrainingPlan plan) : plan_(std::move(plan)) {
 void StagedTrainer::stop() {
   stop_requested_.store(true);
   if (LocalTrainer* trainer = current_.load()) trainer->stop();
+  if (PpoTrainer* trainer = current_ppo_.load()) trainer->stop();
 }
 
 StagedRunResult StagedTrainer::run(const std::string& from_stage,
@@ -178,6 +232,10 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
   namespace fs = std::filesystem;
   const int num_stages = static_cast<int>(plan_.stages.size());
   const int first = from_stage.empty() ? 0 : plan_.stage_index(from_stage);
+  // LocalTrainer's curve counts updates from 0 in every stage; PpoTrainer's
+  // goes on from its init_checkpoint's gradient steps.
+  const StageUpdateCount update_count =
+      plan_.runs_ppo() ? StageUpdateCount::kFromCheckpoint : StageUpdateCount::kFromZero;
 
   // Everything a resumed run needs is checked before the combined curve is rewritten.
   std::vector<std::vector<CurvePoint>> earlier_curves;
@@ -203,7 +261,7 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
   StageCurveOffsets offsets;
   for (int k = 0; k < first; ++k) {
     offsets = append_stage_curve(curve, earlier_curves[static_cast<std::size_t>(k)],
-                                 plan_.stages[static_cast<std::size_t>(k)].name, offsets);
+                                 plan_.stages[static_cast<std::size_t>(k)].name, offsets, update_count);
   }
   const auto start = std::chrono::steady_clock::now();
   const double resumed_wall = offsets.wall_seconds;
@@ -216,23 +274,28 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
     spdlog::info("stage {} of {}: '{}', {} env steps into {}/{}", k + 1, num_stages, stage.name,
                  stage.config.env_steps, stage.dir,
                  stage.config.init_checkpoint.empty() ? "" : ", from " + stage.config.init_checkpoint);
-    LocalTrainer trainer(stage.config);
-    current_.store(&trainer);
-    if (stop_requested_.load()) trainer.stop();
     StageCurveOffsets stage_offsets = offsets;
-    stage_offsets.wall_seconds =
-        resumed_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto set_wall_offset = [&] {
+      stage_offsets.wall_seconds =
+          resumed_wall + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     CurvePoint last;
-    trainer.run([&](const CurvePoint& p) {
+    const auto record = [&](const CurvePoint& p) {
       last = p;
       curve.write(stage_offsets.shifted(p), stage.name);
       if (on_point) on_point(k, p);
-    });
-    current_.store(nullptr);
+    };
+    if (stage.ppo) {
+      PpoTrainer trainer(*stage.ppo);
+      run_stoppable(trainer, current_ppo_, stop_requested_, set_wall_offset, record);
+    } else {
+      LocalTrainer trainer(stage.config);
+      run_stoppable(trainer, current_, stop_requested_, set_wall_offset, record);
+    }
     result.last_stage = k;
     result.last_stage_env_steps = last.env_steps;
     offsets.env_steps += last.env_steps;
-    offsets.updates += last.updates;
+    if (update_count == StageUpdateCount::kFromZero) offsets.updates += last.updates;
     if (last.env_steps < stage.config.env_steps) break;  // stopped inside this stage
   }
 

@@ -2,7 +2,11 @@
 /// Training stages: one trainer config that holds several stages, run one
 /// after another by one command (mact_train; mact_launch runs one cluster per
 /// stage, deploy/tools/cluster_stages.h), each starting from the previous
-/// stage's checkpoint.
+/// stage's checkpoint. The stages are SAC/MACT stages (LocalTrainer) or, when
+/// their effective config says `algorithm: ppo` (`base:
+/// deploy/configs/train_ppo_10.yaml`, as deploy/configs/table1/ppo_10.yaml),
+/// PPO stages (PpoTrainer; mact_train only: the distributed service has no
+/// PPO); one file does not mix the two.
 ///
 ///   base: deploy/configs/train_10.yaml      # optional (common/util/yaml_fields.h)
 ///   output_dir: runs/recipe_10
@@ -19,27 +23,33 @@
 /// into <output_dir>/<k>_<name>/ (curve.csv, policy.bin, checkpoint.bin and
 /// config.yaml, its exact effective config, runnable alone with mact_train -c).
 /// Stage k > 0 starts from stage k-1's checkpoint.bin (as init_checkpoint
-/// does: networks, Adam states, alpha and update count; buffer, energy model
-/// and beta afresh); only the first stage may set init_checkpoint, no stage
-/// may set output_dir. <output_dir>/curve.csv continues across the stages:
-/// env steps, wall seconds and updates counted from the run's start, and a
-/// trailing `stage` column. When every stage has finished, the last stage's
-/// policy.bin and checkpoint.bin are copied to <output_dir>/.
+/// does; SAC/MACT: networks, Adam states, alpha and update count, with
+/// buffer, energy model and beta afresh; PPO: policy, value network, Adam
+/// states, RNG and gradient-step count); only the first stage may set
+/// init_checkpoint, no stage may set output_dir. <output_dir>/curve.csv
+/// continues across the stages: env steps, wall seconds and updates counted
+/// from the run's start (PPO's own curves already count gradient steps on
+/// from their init_checkpoint), and a trailing `stage` column. When every
+/// stage has finished, the last stage's policy.bin and checkpoint.bin are
+/// copied to <output_dir>/.
 ///
 /// Usage: StagedTrainer trainer(load_training_stages(path)); trainer.run();
 /// stop() (signal-safe) ends the running stage as LocalTrainer::stop() does
-/// and starts no later stage; run(from_stage) reruns the stages from one on.
+/// (PpoTrainer::stop()) and starts no later stage; run(from_stage) reruns
+/// the stages from one on.
 
 #include <yaml-cpp/yaml.h>
 
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "learner/learning_curve.h"
 #include "learner/local_trainer.h"
+#include "learner/ppo_trainer.h"
 
 namespace mact::learner {
 
@@ -49,17 +59,27 @@ struct TrainingStage {
   int index = 0;         ///< position in `stages:`, from 0
   std::string dir;       ///< <output_dir>/<index>_<name>
   YAML::Node effective;  ///< the merged YAML this stage runs (written to dir/config.yaml)
-  TrainerConfig config;  ///< `effective` read strictly and validated
+  /// A SAC/MACT stage: `effective` read strictly and validated (LocalTrainer
+  /// runs it). A PPO stage: only the fields both trainer configs have
+  /// (scenario_path, scenario, train_arrival_mode, seed, env_steps,
+  /// num_arenas, eval_every, eval_episodes, progress_seconds, output_dir,
+  /// init_checkpoint) are the stage's, the rest TrainerConfig's defaults.
+  TrainerConfig config;
+  /// Set for a PPO stage (`algorithm: ppo`): `effective` read strictly and
+  /// validated (PpoTrainer runs it).
+  std::optional<PpoTrainerConfig> ppo;
 };
 
 /// A staged config, expanded.
 struct StagedTrainingPlan {
   std::string path;        ///< the config file
   std::string output_dir;  ///< the run's folder
-  std::vector<TrainingStage> stages;  ///< at least one
+  std::vector<TrainingStage> stages;  ///< at least one; all PPO stages or none
 
   /// Index of the stage called `name`; throws ConfigError listing the names.
   int stage_index(const std::string& name) const;
+  /// True when the stages are PPO stages (TrainingStage::ppo set).
+  bool runs_ppo() const { return !stages.empty() && stages.front().ppo.has_value(); }
 };
 
 /// True when the config file (after its `base:` chain) holds a `stages` key.
@@ -67,7 +87,10 @@ bool config_file_has_stages(const std::string& path);
 
 /// Reads a staged config: `stages` must be a non-empty list of mappings, each
 /// with a unique `name`; every stage's merged config is read strictly and
-/// validated (errors name "<path>:stages[k] (<name>)" and the key).
+/// validated (errors name "<path>:stages[k] (<name>)" and the key), with
+/// read_ppo_trainer_config when it says `algorithm: ppo`, else with
+/// read_trainer_config; a PPO stage beside a SAC/MACT one is an error naming
+/// the later stage.
 /// `overrides` (a mapping of trainer keys, possibly null) is laid over every
 /// stage after its own overlay - mact_train's command-line overrides - except
 /// `output_dir` (the run's folder) and `init_checkpoint` (the first stage's).
@@ -94,7 +117,7 @@ struct StageCurveOffsets {
 /// How a stage's own curve.csv counts updates.
 enum class StageUpdateCount {
   kFromZero,        ///< from 0 at the stage's start (mact_train: LocalTrainer)
-  kFromCheckpoint,  ///< on from its init_checkpoint's update count (mact_learner): already the run's
+  kFromCheckpoint,  ///< on from its init_checkpoint's update count (mact_learner, PpoTrainer): already the run's
 };
 
 /// Appends the rows of one stage's curve (`points`, stage-local counts as
@@ -114,7 +137,8 @@ struct StagedRunResult {
   std::int64_t last_stage_env_steps = 0;  ///< env steps that stage ran
 };
 
-/// Runs the stages of a plan in one process, one LocalTrainer at a time.
+/// Runs the stages of a plan in one process, one LocalTrainer (PPO stages:
+/// PpoTrainer) at a time.
 class StagedTrainer {
  public:
   explicit StagedTrainer(StagedTrainingPlan plan);
@@ -137,6 +161,7 @@ class StagedTrainer {
   StagedTrainingPlan plan_;
   std::atomic<bool> stop_requested_{false};
   std::atomic<LocalTrainer*> current_{nullptr};
+  std::atomic<PpoTrainer*> current_ppo_{nullptr};
 };
 
 }  // namespace mact::learner

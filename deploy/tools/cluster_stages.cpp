@@ -76,6 +76,12 @@ StagedClusterPlan plan_cluster_stages(const ClusterConfig& config) {
   YAML::Node overrides(YAML::NodeType::Map);
   overrides["output_dir"] = config.output_dir;
   plan.training = learner::load_training_stages(config.learner.config, overrides);
+  if (plan.training.runs_ppo()) {
+    throw common::ConfigError(c + ".learner.config = '" + config.learner.config +
+                              "': PPO stages (algorithm: ppo); the distributed service (mact_learner, "
+                              "mact_actor) trains SAC and MACT only: run this file with mact_train -c " +
+                              config.learner.config);
+  }
   plan.output_dir = config.output_dir;
   for (std::size_t k = 0; k < plan.training.stages.size(); ++k) {
     const std::string file = plan.config_path(static_cast<int>(k));

@@ -53,7 +53,8 @@ bool cluster_has_stages(const ClusterConfig& config);
 
 /// Expands the stages of the learner's config for `config` (validated).
 /// Throws common::ConfigError for a bad staged config (naming the stage and
-/// the key), or when another role reads a staged file of its own.
+/// the key), for PPO stages (the service has no PPO), or when another role
+/// reads a staged file of its own.
 StagedClusterPlan plan_cluster_stages(const ClusterConfig& config);
 
 /// Rewrites <output_dir>/curve.csv from the curve.csv of stages 0..last_stage

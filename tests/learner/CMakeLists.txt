@@ -28,3 +28,7 @@ mact_add_test(NAME learner_experiment_configs_test SOURCES experiment_configs_te
 # M = 0.1 does not, the slot guard acts, SAC mixes nothing (unit; a few seconds)
 mact_add_test(NAME learner_mact_trainer_test SOURCES mact_trainer_test.cpp LIBS mact::local_trainer
   LABEL unit TIMEOUT 120)
+# Two PPO stages on a tiny budget: PPO's checkpoint carried, combined curve, --from-stage, stop
+# (label learning; seconds)
+mact_add_test(NAME learner_training_stages_ppo_run_test SOURCES training_stages_ppo_run_test.cpp
+  LIBS mact::ppo LABEL learning TIMEOUT 300)

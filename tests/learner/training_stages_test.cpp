@@ -148,6 +148,51 @@ TEST(TrainingStagesTest, TableOneIsOneConfigPerMethod) {
   EXPECT_GE(differences.size(), 2u) << ::testing::PrintToString(differences);
 }
 
+// Table 1's PPO rows as one config each (deploy/configs/table1/ppo_*.yaml):
+// section 5's run_learning.sh line (train_ppo_10.yaml, -a ppo, -n 600000), then
+// section 10's second stage with the entropy bonus from that checkpoint (the
+// 5-agent one with -n 300000), read by the PPO reader.
+TEST(TrainingStagesTest, TableOnePpoIsOneConfigPerScenario) {
+  const std::string e = "deploy/configs/experiments/";
+  const Table1Stage ppo_first{"deploy/configs/train_ppo_10.yaml", {{"algorithm", "ppo"}, {"env_steps", "600000"}}};
+  expect_stages_are("deploy/configs/table1/ppo_10.yaml",
+                    {ppo_first, {e + "finetune_ppo_10_stage2_entropy_0.01.yaml", {}}});
+  expect_stages_are("deploy/configs/table1/ppo_5.yaml",
+                    {ppo_first, {e + "finetune_ppo_5_stage2_entropy_0.01.yaml", {{"env_steps", "300000"}}}});
+
+  for (const std::string n : {"10", "5"}) {
+    const StagedTrainingPlan plan = load_training_stages("deploy/configs/table1/ppo_" + n + ".yaml");
+    ASSERT_TRUE(plan.runs_ppo()) << n;
+    ASSERT_EQ(plan.stages.size(), 2u) << n;
+    ASSERT_TRUE(plan.stages[0].ppo && plan.stages[1].ppo) << n;
+    const PpoTrainerConfig& first = *plan.stages[0].ppo;
+    const PpoTrainerConfig& second = *plan.stages[1].ppo;
+    EXPECT_EQ(first.env_steps, 600'000) << n;
+    EXPECT_EQ(second.env_steps, 300'000) << n;
+    EXPECT_EQ(first.scenario.agents.num_agents, 10) << n;
+    EXPECT_EQ(second.scenario.agents.num_agents, n == "10" ? 10 : 5);
+    EXPECT_EQ(second.scenario_path, "deploy/configs/experiments/scenario_" + n + "_stage2.yaml");
+    EXPECT_EQ(first.train_arrival_mode, common::ArrivalMode::kContinue) << n;
+    EXPECT_EQ(second.train_arrival_mode, common::ArrivalMode::kStop) << n;
+    EXPECT_EQ(first.ppo.entropy_coef, 0.0f) << n;
+    EXPECT_EQ(second.ppo.entropy_coef, 0.01f) << n;
+    EXPECT_TRUE(first.init_checkpoint.empty()) << n;
+    EXPECT_EQ(second.init_checkpoint, "runs/table1/" + n + "_ppo/0_stage1/checkpoint.bin");
+    EXPECT_EQ(second.output_dir, "runs/table1/" + n + "_ppo/1_stage2");
+    // The fields both trainers have, for code that reads any stage (mact_train's messages).
+    EXPECT_EQ(plan.stages[1].config.env_steps, second.env_steps) << n;
+    EXPECT_EQ(plan.stages[1].config.init_checkpoint, second.init_checkpoint) << n;
+    EXPECT_EQ(plan.stages[1].config.output_dir, second.output_dir) << n;
+  }
+  // The check can fail: the second stage without the entropy bonus is not Table 1's.
+  YAML::Node without_bonus = common::load_yaml_file(e + "finetune_ppo_10_stage2.yaml");
+  std::vector<std::string> differences;
+  compare_trees(load_training_stages("deploy/configs/table1/ppo_10.yaml").stages[1].effective, without_bonus,
+                "ppo_10", {"output_dir", "init_checkpoint"}, differences);
+  EXPECT_EQ(differences.size(), 1u) << ::testing::PrintToString(differences);
+  EXPECT_FALSE(load_training_stages("deploy/configs/table1/sac_10.yaml").runs_ppo());
+}
+
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
 TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
   for (const std::string n : {"10", "5"}) {
@@ -236,6 +281,55 @@ TEST_F(StagedConfigErrors, OnlyTheFirstStageMaySetInitCheckpointAndNoneOutputDir
   EXPECT_EQ(plan.stages[1].config.output_dir, dir_.file("out") + "/1_b");
   EXPECT_EQ(plan.stage_index("b"), 1);
   EXPECT_THROW(plan.stage_index("c"), common::ConfigError);
+}
+
+TEST_F(StagedConfigErrors, PpoStagesAreReadStrictlyAndNotMixedWithSacOnes) {
+  // A PPO stage after a SAC/MACT one (reference_5.yaml's algorithm: mact), and the other way round.
+  const std::string after_sac =
+      error_of("stages:\n  - name: first\n  - name: second\n    algorithm: ppo\n");
+  EXPECT_NE(after_sac.find("stages[1] (second).algorithm = 'ppo': stage 0 (first) runs mact"), std::string::npos)
+      << after_sac;
+  const std::string ppo_base = dir_.file("ppo_staged.yaml");
+  auto ppo_error = [&](const std::string& stages_yaml) -> std::string {
+    std::ofstream(ppo_base) << "base: deploy/configs/train_ppo_5.yaml\noutput_dir: " << dir_.file("ppo_out")
+                            << "\n" << stages_yaml;
+    try {
+      load_training_stages(ppo_base);
+    } catch (const common::ConfigError& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << "accepted:\n" << stages_yaml;
+    return "";
+  };
+  const std::string after_ppo = ppo_error("stages:\n  - name: a\n  - name: b\n  - name: c\n    algorithm: sac\n");
+  EXPECT_NE(after_ppo.find("stages[2] (c).algorithm = 'sac': stage 0 (a) runs ppo"), std::string::npos) << after_ppo;
+  // The PPO reader's errors name the stage and the key, as the SAC reader's do.
+  const std::string unknown = ppo_error("stages:\n  - name: a\n  - name: b\n    ppo:\n      clip_rang: 0.1\n");
+  EXPECT_NE(unknown.find("stages[1] (b).ppo"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("clip_rang"), std::string::npos) << unknown;
+  const std::string sac_key = ppo_error("stages:\n  - name: a\n    sac:\n      batch_size: 64\n");
+  EXPECT_NE(sac_key.find("stages[0] (a): unknown key(s): sac"), std::string::npos) << sac_key;
+  const std::string value = ppo_error("stages:\n  - name: a\n  - name: b\n    n_steps: 0\n");
+  EXPECT_NE(value.find("stages[1] (b): trainer.n_steps"), std::string::npos) << value;
+
+  // A good PPO file: every stage read by the PPO reader, later ones from the stage before.
+  std::ofstream(ppo_base) << "base: deploy/configs/train_ppo_5.yaml\noutput_dir: " << dir_.file("ppo_out")
+                          << "\nstages:\n  - name: a\n    env_steps: 4000\n  - name: b\n    ppo:\n"
+                             "      entropy_coef: 0.02\n";
+  const StagedTrainingPlan plan = load_training_stages(ppo_base);
+  ASSERT_TRUE(plan.runs_ppo());
+  ASSERT_TRUE(plan.stages[1].ppo);
+  EXPECT_EQ(plan.stages[0].ppo->env_steps, 4000);
+  EXPECT_EQ(plan.stages[1].ppo->env_steps, 300'000);
+  EXPECT_EQ(plan.stages[1].ppo->ppo.entropy_coef, 0.02f);
+  EXPECT_EQ(plan.stages[1].ppo->init_checkpoint, dir_.file("ppo_out") + "/0_a/checkpoint.bin");
+  EXPECT_TRUE(config_file_has_stages(ppo_base));
+  try {
+    load_ppo_trainer_config(ppo_base);
+    ADD_FAILURE() << "load_ppo_trainer_config read a staged config";
+  } catch (const common::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(".stages: a staged config"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(StagedConfigErrors, OverridesApplyToEveryStageAndAPlainReaderRefusesStages) {
