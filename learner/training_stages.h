@@ -8,7 +8,7 @@
 /// PPO stages (PpoTrainer; mact_train only: the distributed service has no
 /// PPO); one file does not mix the two.
 ///
-///   base: deploy/configs/train_10.yaml      # optional (common/util/yaml_fields.h)
+///   base: deploy/configs/reference_10.yaml  # optional (common/util/yaml_fields.h)
 ///   output_dir: runs/recipe_10
 ///   stages:
 ///     - name: stage1                        # letters, digits, '_'; unique

@@ -193,6 +193,21 @@ TEST(TrainingStagesTest, TableOnePpoIsOneConfigPerScenario) {
   EXPECT_FALSE(load_training_stages("deploy/configs/table1/sac_10.yaml").runs_ppo());
 }
 
+// train_5.yaml's first stage IS train_10.yaml's (on 10 agents): the same keys,
+// so the same run for a seed (docs/RESULTS.md section 14 reuses it).
+TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
+  const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
+  const StagedTrainingPlan five = load_training_stages("deploy/configs/train_5.yaml");
+  std::vector<std::string> differences;
+  compare_trees(five.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
+                differences);
+  EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+  differences.clear();
+  compare_trees(five.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
+                differences);
+  EXPECT_EQ(differences.size(), 1u) << ::testing::PrintToString(differences);  // the scenario only
+}
+
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
 TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
   for (const std::string n : {"10", "5"}) {

@@ -1,6 +1,8 @@
-# MACT's measured recipe on 10 agents (docs/RESULTS.md section 10) as ONE
+# MACT's longer recipe on 10 agents (docs/RESULTS.md section 10b: the slot
+# guard in both stages, 600k + 300k env steps; 100% / 0.13% on 3 seeds) as ONE
 # config: the reference configuration (reference_10.yaml) plus two stages, run
-# by one command:
+# by one command (the default, deploy/configs/train_10.yaml, is the same
+# recipe shortened to 300k + 150k; Table 1's own runs: deploy/configs/table1/):
 #   build/learner/mact_train -c deploy/configs/experiments/recipe_10.yaml -s 1 -o runs/recipe_10/10_mact_s1
 # Stage 1 = train_10_tolerance_2e-5_slot_guard.yaml, stage 2 =
 # finetune_10_stage2_tolerance_3e-6_slot_guard.yaml started from stage 1's
