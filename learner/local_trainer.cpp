@@ -211,6 +211,11 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   spdlog::info("training {} on {} agents x {} arenas, obs dim {}, budget {} env steps, seed {}",
                to_string(config_.algorithm), rollout.agents_per_arena(), num_arenas, m.obs_dim,
                config_.env_steps, config_.seed);
+  if (config_.warmup_env_steps == 0 && config_.init_checkpoint.empty()) {
+    // A second-stage config (finetune_*) run without its start.
+    spdlog::warn("warmup_env_steps is 0 and no init_checkpoint: fresh networks without random warm-up "
+                 "(a second-stage config needs --init-checkpoint FILE)");
+  }
 
   while (env_steps < config_.env_steps && !stop_requested_.load()) {
     if (env_steps >= next_eval) {
