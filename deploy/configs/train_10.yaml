@@ -11,7 +11,7 @@
 # Both stages tune beta under an absolute tolerance that binds on this energy
 # scale (M = 2e-5, then 3e-6, as Table 1's recipe; the relative tolerance,
 # beta_solver.relative_tolerance, did not reproduce them at 0.5, and at 0.3
-# came close on one seed: docs/RESULTS.md section 14b).
+# came close on 3 seeds with more danger: docs/RESULTS.md section 14b).
 # The stages are Table 1's recipe with the slot guard in both (section 10b),
 # shortened from 600k + 300k env steps (experiments/recipe_10.yaml). Each stage is an overlay on
 # this file without `stages` (learner/training_stages.h); stage k writes
