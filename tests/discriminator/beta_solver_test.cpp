@@ -24,6 +24,22 @@ BetaSolverConfig fast_config() {
   return config;
 }
 
+// n transitions of a 3-dim observation and 2-dim action, uniform in [-3, 3],
+// zero targets: pairs for the energy of a freshly initialised model.
+common::TransitionBatch random_batch(int n, common::Rng& rng) {
+  std::uniform_real_distribution<float> uniform(-3.0f, 3.0f);
+  common::TransitionBatch b;
+  b.resize(n, 3, 2);
+  for (int k = 0; k < n; ++k) {
+    for (int j = 0; j < 3; ++j) b.obs(k, j) = uniform(rng);
+    for (int j = 0; j < 2; ++j) b.action(k, j) = uniform(rng);
+  }
+  b.next_obs.setZero();
+  b.reward.setZero();
+  b.terminal.setZero();
+  return b;
+}
+
 TEST(BetaSolver, MovesUpBelowToleranceAndDownAbove) {
   BetaSolverConfig config;
   config.initial_beta = 0.5f;
@@ -132,21 +148,8 @@ TEST(BetaSolver, MeetsTheConstraintWithARealEnergyModel) {
   EnergyModelConfig model_config;
   model_config.hidden_sizes = {32, 32};
   EnergyModel model(model_config, 3, 2, rng);
-  auto random_batch = [&](int n) {
-    std::uniform_real_distribution<float> uniform(-3.0f, 3.0f);
-    common::TransitionBatch b;
-    b.resize(n, 3, 2);
-    for (int k = 0; k < n; ++k) {
-      for (int j = 0; j < 3; ++j) b.obs(k, j) = uniform(rng);
-      for (int j = 0; j < 2; ++j) b.action(k, j) = uniform(rng);
-    }
-    b.next_obs.setZero();
-    b.reward.setZero();
-    b.terminal.setZero();
-    return b;
-  };
-  const common::TransitionBatch t = random_batch(256);
-  const common::TransitionBatch t1 = random_batch(256);
+  const common::TransitionBatch t = random_batch(256, rng);
+  const common::TransitionBatch t1 = random_batch(256, rng);
   const float energy_at_one = estimate_energy(model, t, t1, 1.0f, rng);
   ASSERT_GT(energy_at_one, 1e-4f);
 
@@ -222,21 +225,8 @@ TEST(BetaSolver, RelativeToleranceMeetsTheConstraintWithARealEnergyModel) {
   EnergyModelConfig model_config;
   model_config.hidden_sizes = {32, 32};
   EnergyModel model(model_config, 3, 2, rng);
-  std::uniform_real_distribution<float> uniform(-3.0f, 3.0f);
-  auto random_batch = [&](int n) {
-    common::TransitionBatch b;
-    b.resize(n, 3, 2);
-    for (int k = 0; k < n; ++k) {
-      for (int j = 0; j < 3; ++j) b.obs(k, j) = uniform(rng);
-      for (int j = 0; j < 2; ++j) b.action(k, j) = uniform(rng);
-    }
-    b.next_obs.setZero();
-    b.reward.setZero();
-    b.terminal.setZero();
-    return b;
-  };
-  const common::TransitionBatch t = random_batch(256);
-  const common::TransitionBatch t1 = random_batch(256);
+  const common::TransitionBatch t = random_batch(256, rng);
+  const common::TransitionBatch t1 = random_batch(256, rng);
   BetaSolverConfig config;
   config.relative_tolerance = 0.3f;
   config.relative_learning_rate = 0.02f;
