@@ -16,6 +16,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "tests/learner/yaml_scalars.h"
 #include <yaml-cpp/yaml.h>
 
 #include "common/baselines/baselines_config.h"
@@ -176,19 +178,7 @@ bool in_runs_folder(const std::string& path) {
   return false;
 }
 
-// Scalars are equal as text, or as numbers when both read as one (2.0e-5 == 0.00002).
-bool same_scalar(const std::string& a, const std::string& b) {
-  if (a == b) return true;
-  try {
-    std::size_t used_a = 0;
-    std::size_t used_b = 0;
-    const double x = std::stod(a, &used_a);
-    const double y = std::stod(b, &used_b);
-    return used_a == a.size() && used_b == b.size() && x == y;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+using testing::same_scalar;  // tests/learner/yaml_scalars.h
 
 // Deep equality of two YAML values (maps by key, lists in order).
 bool same_value(const YAML::Node& a, const YAML::Node& b) {

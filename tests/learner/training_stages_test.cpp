@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/learner/yaml_scalars.h"
+
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
 #include "learner/training_stages.h"
@@ -17,19 +19,7 @@
 namespace mact::learner {
 namespace {
 
-// Scalars are equal as text, or as numbers when both read as one (2.0e-5 == 0.00002).
-bool same_scalar(const std::string& a, const std::string& b) {
-  if (a == b) return true;
-  try {
-    std::size_t used_a = 0;
-    std::size_t used_b = 0;
-    const double x = std::stod(a, &used_a);
-    const double y = std::stod(b, &used_b);
-    return used_a == a.size() && used_b == b.size() && x == y;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
+using testing::same_scalar;  // tests/learner/yaml_scalars.h
 
 // Appends to `differences` every place where the trees differ, skipping the
 // top-level keys in `skip`.
