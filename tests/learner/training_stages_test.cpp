@@ -184,18 +184,25 @@ TEST(TrainingStagesTest, TableOnePpoIsOneConfigPerScenario) {
 }
 
 // train_5.yaml's first stage IS train_10.yaml's (on 10 agents): the same keys,
-// so the same run for a seed (docs/RESULTS.md section 14 reuses it).
+// so the same run for a seed (docs/RESULTS.md section 14 reuses it); likewise
+// for the relative-tolerance experiments (section 14b).
 TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
-  const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
-  const StagedTrainingPlan five = load_training_stages("deploy/configs/train_5.yaml");
-  std::vector<std::string> differences;
-  compare_trees(five.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
-                differences);
-  EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
-  differences.clear();
-  compare_trees(five.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
-                differences);
-  EXPECT_EQ(differences.size(), 1u) << ::testing::PrintToString(differences);  // the scenario only
+  const std::string e = "deploy/configs/experiments/";
+  const std::vector<std::pair<std::string, std::string>> pairs = {
+      {"deploy/configs/train_10.yaml", "deploy/configs/train_5.yaml"},
+      {e + "train_10_relative_tolerance_0.3.yaml", e + "train_5_relative_tolerance_0.3.yaml"}};
+  for (const auto& [ten_file, five_file] : pairs) {
+    const StagedTrainingPlan ten = load_training_stages(ten_file);
+    const StagedTrainingPlan five = load_training_stages(five_file);
+    std::vector<std::string> differences;
+    compare_trees(five.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
+                  differences);
+    EXPECT_TRUE(differences.empty()) << five_file << ": " << ::testing::PrintToString(differences);
+    differences.clear();
+    compare_trees(five.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
+                  differences);
+    EXPECT_EQ(differences.size(), 1u) << five_file << ": " << ::testing::PrintToString(differences);  // the scenario
+  }
 }
 
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
