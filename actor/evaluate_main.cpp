@@ -54,8 +54,8 @@ void write_trajectories(const std::string& out_dir, const std::string& name,
   {
     mact::common::Arena arena(scenario);
     arena.reset(seed);
-    plot.num_agents = arena.num_agents();
-    for (int i = 0; i < arena.num_agents(); ++i) {
+    plot.num_agents = arena.episode_agents();
+    for (int i = 0; i < arena.episode_agents(); ++i) {
       plot.starts.push_back(arena.start(i));
       plot.goals.push_back(arena.goal(i));
     }

@@ -171,9 +171,9 @@ Trajectory record_trajectory(const common::ScenarioConfig& scenario, common::Pol
   arena.reset(seed);
   Trajectory trajectory;
   trajectory.seed = seed;
-  trajectory.num_agents = arena.num_agents();
+  trajectory.num_agents = arena.episode_agents();
   auto record = [&] {
-    for (int i = 0; i < arena.num_agents(); ++i) {
+    for (int i = 0; i < arena.episode_agents(); ++i) {
       trajectory.x.push_back(arena.agent_kinematics(i).x);
       trajectory.y.push_back(arena.agent_kinematics(i).y);
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common/baselines/vec2_ops.h"
 #include "common/util/config_error.h"
@@ -92,8 +93,11 @@ Vec2 apf_force(const ObservationView& observation, const ScenarioConfig& scenari
   }
   for (int k = 0; k < observation.max_obstacles(); ++k) {
     if (!observation.obstacle_present(k)) continue;
-    force = force + point_repulsion(observation.obstacle_position(k),
-                                    scenario.danger.obstacle_distance, config.obstacle_influence,
+    // Each cylinder's own danger distance when the observation carries its radius.
+    const std::optional<double> radius = observation.obstacle_radius(k);
+    const double danger =
+        radius ? scenario.danger.obstacle_danger_distance(*radius) : scenario.danger.obstacle_distance;
+    force = force + point_repulsion(observation.obstacle_position(k), danger, config.obstacle_influence,
                                     config.obstacle_gain, config, goal_direction);
   }
   for (int k = 0; k < ObservationSpec::kWallFeatures; ++k) {

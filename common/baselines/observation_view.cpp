@@ -62,13 +62,20 @@ Vec2 ObservationView::neighbour_velocity(int k) const {
 
 bool ObservationView::obstacle_present(int k) const {
   MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
-  return obs_[spec_.obstacle_offset() + ObservationSpec::kObstacleFeatures * k + 2] > 0.5F;
+  const int features = spec_.obstacle_features();
+  return obs_[spec_.obstacle_offset() + features * k + features - 1] > 0.5F;
 }
 
 Vec2 ObservationView::obstacle_position(int k) const {
   MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
-  const float* slot = obs_ + spec_.obstacle_offset() + ObservationSpec::kObstacleFeatures * k;
+  const float* slot = obs_ + spec_.obstacle_offset() + spec_.obstacle_features() * k;
   return {slot[0] * spec_.perception_range, slot[1] * spec_.perception_range};
+}
+
+std::optional<double> ObservationView::obstacle_radius(int k) const {
+  MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
+  if (!spec_.obstacle_radius) return std::nullopt;
+  return obs_[spec_.obstacle_offset() + spec_.obstacle_features() * k + 2] * spec_.perception_range;
 }
 
 double ObservationView::wall_distance(int k) const {

@@ -7,6 +7,8 @@
 /// Robot frame: x along the heading, y to the left. A view does not own the
 /// floats; it is a cheap value (a spec reference and a pointer).
 
+#include <optional>
+
 #include "common/sim/observation.h"
 #include "common/sim/types.h"
 
@@ -50,6 +52,8 @@ class ObservationView {
   bool obstacle_present(int k) const;
   /// Cylinder centre relative to the own centre, robot frame, metres.
   Vec2 obstacle_position(int k) const;
+  /// Cylinder radius, metres, when the spec carries it (obstacle_radius).
+  std::optional<double> obstacle_radius(int k) const;
 
   /// Centre distance to wall k (0: x=+h, 1: x=-h, 2: y=+h, 3: y=-h), metres,
   /// clipped at the perception range.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "common/baselines/vec2_ops.h"
 #include "common/check.h"
@@ -307,6 +308,13 @@ OrcaPolicy::OrcaPolicy(const ScenarioConfig& scenario, const OrcaConfig& config)
   walls_.reserve(ObservationSpec::kWallFeatures);
 }
 
+double OrcaPolicy::disc_radius(double radius) const {
+  const double combined = std::max(scenario_.agents.radius + radius,
+                                   scenario_.danger.obstacle_danger_distance(radius)) +
+                          config_.obstacle_margin;
+  return std::max(combined - agent_radius_, 0.0);
+}
+
 Vec2 OrcaPolicy::holonomic_velocity(const ObservationView& observation) {
   const double v_max = scenario_.agents.v_max;
   OrcaAgent agent;
@@ -328,7 +336,8 @@ Vec2 OrcaPolicy::holonomic_velocity(const ObservationView& observation) {
   discs_.clear();
   for (int k = 0; k < observation.max_obstacles(); ++k) {
     if (!observation.obstacle_present(k)) continue;
-    discs_.push_back({observation.obstacle_position(k), disc_radius_});
+    const std::optional<double> radius = observation.obstacle_radius(k);
+    discs_.push_back({observation.obstacle_position(k), radius ? disc_radius(*radius) : disc_radius_});
   }
   walls_.clear();
   for (int k = 0; k < ObservationSpec::kWallFeatures; ++k) {

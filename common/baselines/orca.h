@@ -167,8 +167,9 @@ OrcaConfig orca_config_from_yaml(FieldReader& reader);
 class OrcaPolicy final : public ObservationPolicy {
  public:
   /// Validates `config` against the scenario (throws ConfigError). Cylinders
-  /// are given the largest radius of scenario.arena.obstacles (0.1 m if none):
-  /// the observation carries no radii.
+  /// are given their own radius when the observation carries it
+  /// (observation.obstacle_radius), else the largest radius of
+  /// scenario.arena.obstacles (0.1 m if none).
   OrcaPolicy(const ScenarioConfig& scenario, const OrcaConfig& config = {});
   std::string name() const override { return "orca"; }
   std::array<float, 2> act_one(const ObservationView& observation) override;
@@ -177,6 +178,10 @@ class OrcaPolicy final : public ObservationPolicy {
   Vec2 holonomic_velocity(const ObservationView& observation);
 
  private:
+  /// The disc ORCA avoids for a cylinder of `radius` metres (beside the robot's
+  /// own agent_radius_): its body or its danger distance, plus the margin.
+  double disc_radius(double radius) const;
+
   ScenarioConfig scenario_;
   OrcaConfig config_;
   double agent_radius_ = 0.05;

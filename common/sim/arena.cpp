@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <utility>
 
 #include "common/check.h"
@@ -39,6 +40,8 @@ struct Arena::Impl {
     config.validate();
     const int n = config.agents.num_agents;
     const auto un = static_cast<std::size_t>(n);
+    // bodies and positions hold the episode's robots (episode_agents); every
+    // other per-agent vector all num_agents slots.
     bodies.assign(un, nullptr);
     agents.assign(un, NeighbourState{});
     positions.assign(un, Vec2{});
@@ -114,7 +117,6 @@ struct Arena::Impl {
   void reset(std::uint64_t new_seed) {
     seed = new_seed;
     Rng rng(new_seed);
-    const int n = config.agents.num_agents;
     StartsAndGoals drawn;
     if (config.arena.random.enabled) {
       RandomLayout layout = draw_random_layout(config, rng);
@@ -123,6 +125,19 @@ struct Arena::Impl {
       drawn = std::move(layout.agents);
     } else {
       drawn = draw_circle_starts(config, rng);
+    }
+    const int n = static_cast<int>(drawn.starts.size());
+    const auto un = static_cast<std::size_t>(n);
+    bodies.assign(un, nullptr);
+    positions.assign(un, Vec2{});
+    std::fill(observations.begin(), observations.end(), 0.0F);
+    for (std::size_t i = un; i < agents.size(); ++i) {
+      // Sitting this episode out: at the centre, at rest, inactive, never observed.
+      agents[i] = NeighbourState{};
+      starts[i] = goals[i] = Vec2{};
+      goal_distance[i] = 0.0;
+      active[i] = 0;
+      arrived[i] = 0;
     }
     for (int i = 0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
@@ -159,7 +174,8 @@ struct Arena::Impl {
     done = false;
     any_truncated = false;
     reset_called = true;
-    recorder.begin(starts, goals, config.agents.v_max, config.episode.dt);
+    recorder.begin(std::span(starts).first(un), std::span(goals).first(un), config.agents.v_max,
+                   config.episode.dt);
     build_observations();
   }
 
@@ -261,18 +277,20 @@ struct Arena::Impl {
       }
     }
     for (std::size_t i = 0; i < n; ++i) any_truncated = any_truncated || result.truncated[i];
-    recorder.record_step(positions, result.active_before, result.danger_kinds, result.arrived,
-                         result.reward);
+    recorder.record_step(positions, std::span(result.active_before).first(n),
+                         std::span(result.danger_kinds).first(n), std::span(result.arrived).first(n),
+                         std::span(result.reward).first(n));
     build_observations();
   }
 
   void build_observations() {
     const int dim = spec.dim();
     ObservationInput input;
-    input.agents = agents;
+    input.agents = std::span(agents).first(bodies.size());
     input.obstacles = obstacles;
     input.arena_half_size = config.arena.half_size;
-    for (std::size_t i = 0; i < agents.size(); ++i) {
+    // The rows of agents sitting the episode out stay zero (reset()).
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
       input.self = agents[i].kinematics;
       input.goal = goals[i];
       input.self_index = static_cast<int>(i);
@@ -318,6 +336,7 @@ void Arena::set_actions(const float* actions) { impl_->set_actions(actions); }
 void Arena::advance() { impl_->advance(); }
 
 int Arena::num_agents() const { return impl_->config.agents.num_agents; }
+int Arena::episode_agents() const { return static_cast<int>(impl_->bodies.size()); }
 int Arena::obs_dim() const { return impl_->spec.dim(); }
 const ObservationSpec& Arena::obs_spec() const { return impl_->spec; }
 const ScenarioConfig& Arena::config() const { return impl_->config; }

@@ -79,7 +79,12 @@ class Arena {
   /// Phase 2: one physics step, then rewards, terminals, metrics, observations.
   void advance();
 
+  /// Agent slots: the rows of observations() and actions, config().agents.num_agents.
   int num_agents() const;
+  /// Robots taking part in the current episode: agents 0..episode_agents()-1.
+  /// num_agents() unless arena.random.agents draws fewer; the others sit the
+  /// episode out (zero observation rows, never active, not in metrics()).
+  int episode_agents() const;
   int obs_dim() const;
   const ObservationSpec& obs_spec() const;
   const ScenarioConfig& config() const;

@@ -44,9 +44,10 @@ bool draw_point(Rng& rng, double half, const std::vector<Vec2>& taken, double sp
 }
 
 // One attempt at a pairs or swap start-goal set; false if some point found no place.
-bool draw_points(const ScenarioConfig& config, StartLayout kind, Rng& rng, StartsAndGoals& out) {
+bool draw_points(const ScenarioConfig& config, int num_agents, StartLayout kind, Rng& rng,
+                 StartsAndGoals& out) {
   const RandomArenaConfig& r = config.arena.random;
-  const auto n = static_cast<std::size_t>(config.agents.num_agents);
+  const auto n = static_cast<std::size_t>(num_agents);
   const double half = config.arena.half_size - r.wall_margin;
   const double spacing = config.danger.agent_distance + r.clearance_margin;
   out.starts.assign(n, Vec2{});
@@ -92,7 +93,11 @@ bool draw_points(const ScenarioConfig& config, StartLayout kind, Rng& rng, Start
 }  // namespace
 
 StartsAndGoals draw_circle_starts(const ScenarioConfig& config, Rng& rng) {
-  const int n = config.agents.num_agents;
+  return draw_circle_starts(config, config.agents.num_agents, rng);
+}
+
+StartsAndGoals draw_circle_starts(const ScenarioConfig& config, int num_agents, Rng& rng) {
+  const int n = num_agents;
   const StartConfig& s = config.starts;
   StartsAndGoals out;
   out.starts.resize(static_cast<std::size_t>(n));
@@ -121,6 +126,14 @@ StartsAndGoals draw_circle_starts(const ScenarioConfig& config, Rng& rng) {
 RandomLayout draw_random_layout(const ScenarioConfig& config, Rng& rng) {
   const RandomArenaConfig& r = config.arena.random;
   RandomLayout layout;
+  // A count only from a range of more than one, so that configs without one
+  // draw what they drew before it existed.
+  int agents = config.agents.num_agents;
+  if (r.max_agents > 0) {
+    const int span = r.max_agents - r.min_agents + 1;
+    agents = span > 1 ? r.min_agents + std::min(static_cast<int>(uniform01(rng) * span), span - 1)
+                      : r.min_agents;
+  }
   // One layout: no draw, so that layouts: [circle] starts as the fixed arena does.
   if (r.layouts.size() > 1) {
     const auto k = static_cast<std::size_t>(uniform01(rng) * static_cast<double>(r.layouts.size()));
@@ -130,15 +143,14 @@ RandomLayout draw_random_layout(const ScenarioConfig& config, Rng& rng) {
   }
 
   if (layout.kind == StartLayout::kCircle) {
-    layout.agents = draw_circle_starts(config, rng);
+    layout.agents = draw_circle_starts(config, agents, rng);
   } else {
     bool placed = false;
     for (int attempt = 0; attempt < r.max_tries && !placed; ++attempt) {
-      placed = draw_points(config, layout.kind, rng, layout.agents);
+      placed = draw_points(config, agents, layout.kind, rng, layout.agents);
     }
     if (placed) {
-      const auto n = static_cast<std::size_t>(config.agents.num_agents);
-      layout.agents.heading_offsets.assign(n, 0.0);
+      layout.agents.heading_offsets.assign(static_cast<std::size_t>(agents), 0.0);
       if (config.starts.jitter) {
         for (double& h : layout.agents.heading_offsets) {
           h = uniform(rng, -config.starts.heading_jitter, config.starts.heading_jitter);
@@ -147,7 +159,7 @@ RandomLayout draw_random_layout(const ScenarioConfig& config, Rng& rng) {
     } else {
       layout.fell_back_to_circle = true;
       layout.kind = StartLayout::kCircle;
-      layout.agents = draw_circle_starts(config, rng);
+      layout.agents = draw_circle_starts(config, agents, rng);
     }
   }
 

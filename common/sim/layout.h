@@ -32,11 +32,16 @@ struct StartsAndGoals {
 /// five draws per agent (start angle, start radius, goal angle, goal radius,
 /// heading), in that order. The fixed arena's layout since the first version.
 StartsAndGoals draw_circle_starts(const ScenarioConfig& config, Rng& rng);
+/// The same for `num_agents` robots on the circle (1 <= num_agents; an
+/// episode of a random arena with fewer robots than config.agents.num_agents).
+StartsAndGoals draw_circle_starts(const ScenarioConfig& config, int num_agents, Rng& rng);
 
 /// One episode of a random arena.
 struct RandomLayout {
   StartLayout kind = StartLayout::kCircle;
   std::vector<Obstacle> obstacles;
+  /// The robots taking part, agents.starts.size() of them: config.agents.num_agents,
+  /// or the count drawn from arena.random.agents.
   StartsAndGoals agents;
   /// The cylinder count drawn; obstacles.size() is smaller only when a
   /// cylinder found no place in max_tries draws and was left out.
@@ -46,8 +51,9 @@ struct RandomLayout {
   bool fell_back_to_circle = false;
 };
 
-/// Draws one random episode as RandomArenaConfig documents: the layout kind,
-/// then the starts and goals, then the cylinders. Precondition:
+/// Draws one random episode as RandomArenaConfig documents: the robot count
+/// (only when arena.random.agents is a range of more than one), the layout
+/// kind, then the starts and goals, then the cylinders. Precondition:
 /// config.arena.random.enabled and the config validated (or being validated).
 RandomLayout draw_random_layout(const ScenarioConfig& config, Rng& rng);
 

@@ -37,7 +37,7 @@ inline void to_robot_frame(double c, double s, double dx, double dy, double& rx,
 }
 
 struct Candidate {
-  double distance_squared;
+  double distance;  ///< what ranks the candidate: squared centre distance, or surface distance
   int index;
 };
 
@@ -46,8 +46,7 @@ struct Candidate {
 inline int insert_nearest(Candidate* slots, int count, int capacity, Candidate candidate) {
   if (capacity == 0) return 0;
   auto closer = [](const Candidate& a, const Candidate& b) {
-    return a.distance_squared < b.distance_squared ||
-           (a.distance_squared == b.distance_squared && a.index < b.index);
+    return a.distance < b.distance || (a.distance == b.distance && a.index < b.index);
   };
   if (count == capacity) {
     if (!closer(candidate, slots[count - 1])) return count;
@@ -79,6 +78,7 @@ std::uint64_t ObservationSpec::hash() const {
   h.add(turn_rate_scale);
   h.add(relative_speed_scale);
   h.add(static_cast<std::int64_t>(dim()));
+  if (obstacle_radius) h.add("obstacle_radius;surface_ranked;");
   return h.value();
 }
 
@@ -94,6 +94,7 @@ ObservationSpec make_observation_spec(const ScenarioConfig& config) {
   spec.speed_scale = config.agents.v_max;
   spec.turn_rate_scale = config.omega_max();
   spec.relative_speed_scale = 2.0 * config.agents.v_max;
+  spec.obstacle_radius = config.observation.obstacle_radius;
   return spec;
 }
 
@@ -110,8 +111,9 @@ std::vector<float> slot_jump_limits(const ObservationSpec& spec, float position_
          ObservationSpec::kNeighbourFeatures);
   }
   for (int m = 0; m < spec.max_obstacles; ++m) {
-    slot(spec.obstacle_offset() + m * ObservationSpec::kObstacleFeatures,
-         ObservationSpec::kObstacleFeatures);
+    const int first = spec.obstacle_offset() + m * spec.obstacle_features();
+    slot(first, spec.obstacle_features());
+    if (spec.obstacle_radius) limits[static_cast<std::size_t>(first + 2)] = 0.0f;
   }
   return limits;
 }
@@ -196,29 +198,39 @@ void build_observation(const ObservationSpec& spec, const ObservationInput& inpu
     }
   }
 
-  // Obstacles (distance to the centre, as the danger threshold is defined).
+  // Obstacles: by centre distance, as the paper's danger threshold is defined;
+  // with the radius feature by surface distance, as the radius-following one.
   {
     std::array<Candidate, ObservationSpec::kMaxSlots> nearest;
     int count = 0;
     const int n = static_cast<int>(input.obstacles.size());
     for (int j = 0; j < n; ++j) {
-      const double dx = input.obstacles[j].x - me.x;
-      const double dy = input.obstacles[j].y - me.y;
+      const Obstacle& o = input.obstacles[j];
+      const double dx = o.x - me.x;
+      const double dy = o.y - me.y;
       const double d2 = dx * dx + dy * dy;
+      if (spec.obstacle_radius) {
+        const double surface = std::sqrt(d2) - o.radius;
+        if (surface > range) continue;
+        count = insert_nearest(nearest.data(), count, spec.max_obstacles, {surface, j});
+        continue;
+      }
       if (d2 > range_squared) continue;
       count = insert_nearest(nearest.data(), count, spec.max_obstacles, {d2, j});
     }
+    const int features = spec.obstacle_features();
     float* f = out + spec.obstacle_offset();
-    std::fill(f, f + ObservationSpec::kObstacleFeatures * spec.max_obstacles, 0.0F);
+    std::fill(f, f + features * spec.max_obstacles, 0.0F);
     for (int k = 0; k < count; ++k) {
       const Obstacle& o = input.obstacles[nearest[k].index];
       double rx = 0.0;
       double ry = 0.0;
       to_robot_frame(c, s, o.x - me.x, o.y - me.y, rx, ry);
-      float* slot = f + ObservationSpec::kObstacleFeatures * k;
+      float* slot = f + features * k;
       slot[0] = static_cast<float>(rx / range);
       slot[1] = static_cast<float>(ry / range);
-      slot[2] = 1.0F;
+      if (spec.obstacle_radius) slot[2] = static_cast<float>(o.radius / range);
+      slot[features - 1] = 1.0F;
     }
   }
 

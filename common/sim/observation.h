@@ -18,13 +18,17 @@
 /// | 11                | yaw rate omega / omega_max                                    |
 /// | 12 .. 12+5K-1     | K neighbours, nearest first: rel. position robot frame / range,|
 /// |                   | rel. velocity robot frame / (2 v_max), presence (1 or 0)       |
-/// | next 3M           | M obstacles, nearest centre first: rel. position robot frame   |
-/// |                   | / range, presence                                              |
+/// | next 3M (4M)      | M obstacles, nearest first: rel. position robot frame / range, |
+/// |                   | (with obstacle_radius: radius / range,) presence               |
 /// | last 4            | wall distances of the centre to x=+h, x=-h, y=+h, y=-h,        |
 /// |                   | min(distance, range) / range                                   |
 ///
 /// Absent neighbour/obstacle slots are all zeros. "Within range" means centre
-/// distance <= perception_range.
+/// distance <= perception_range; "nearest" the smallest centre distance. With
+/// ObservationSpec::obstacle_radius a cylinder is within range when its surface
+/// is (centre distance - radius <= perception_range), "nearest" is the nearest
+/// surface, and its slot holds its radius too, so that a policy can tell a
+/// large cylinder from a small one (random arenas draw their radii).
 
 #include <cstdint>
 #include <span>
@@ -43,7 +47,9 @@ struct ObservationSpec {
   static constexpr int kGoalFeatures = 6;
   static constexpr int kSelfFeatures = 6;
   static constexpr int kNeighbourFeatures = 5;
+  /// Obstacle slot without / with the radius feature.
   static constexpr int kObstacleFeatures = 3;
+  static constexpr int kObstacleFeaturesWithRadius = 4;
   static constexpr int kWallFeatures = 4;
   /// Upper bound on max_neighbours and max_obstacles (stack buffers in the builder).
   static constexpr int kMaxSlots = 32;
@@ -59,19 +65,27 @@ struct ObservationSpec {
   double speed_scale = 0.14;          ///< metres per second (v_max)
   double turn_rate_scale = 5.3846;    ///< radians per second (omega_max)
   double relative_speed_scale = 0.28; ///< metres per second (2 v_max)
+  /// Obstacle slots hold the radius and cylinders are ranked by surface
+  /// distance (see the layout above). Off: the layout of every policy trained
+  /// before it existed, with the same hash.
+  bool obstacle_radius = false;
+
+  /// Floats per obstacle slot; the presence flag is the slot's last float.
+  int obstacle_features() const { return obstacle_radius ? kObstacleFeaturesWithRadius : kObstacleFeatures; }
 
   /// Number of floats per agent.
   int dim() const {
     return kGoalFeatures + kSelfFeatures + kNeighbourFeatures * max_neighbours +
-           kObstacleFeatures * max_obstacles + kWallFeatures;
+           obstacle_features() * max_obstacles + kWallFeatures;
   }
   int goal_offset() const { return 0; }
   int self_offset() const { return kGoalFeatures; }
   int neighbour_offset() const { return kGoalFeatures + kSelfFeatures; }
   int obstacle_offset() const { return neighbour_offset() + kNeighbourFeatures * max_neighbours; }
-  int wall_offset() const { return obstacle_offset() + kObstacleFeatures * max_obstacles; }
+  int wall_offset() const { return obstacle_offset() + obstacle_features() * max_obstacles; }
 
-  /// FNV-1a 64 over every field, the dims and the layout description.
+  /// FNV-1a 64 over every field, the dims and the layout description
+  /// (obstacle_radius enters only when set, so older specs keep their hash).
   std::uint64_t hash() const;
 };
 
@@ -104,7 +118,9 @@ struct ObservationInput {
 /// one agent under which every neighbour and obstacle slot still holds the
 /// same object: position_jump (range units) on the slots' relative
 /// positions, 0.5 on their presence flags (0 or 1), +infinity on every other
-/// feature. spec.dim() entries. Used by the learner's mixup guard.
+/// feature, except an obstacle slot's radius (with obstacle_radius), whose
+/// limit is 0: a cylinder's radius never changes, so any change is another
+/// cylinder. spec.dim() entries. Used by the learner's mixup guard.
 std::vector<float> slot_jump_limits(const ObservationSpec& spec, float position_jump);
 
 /// Writes spec.dim() floats to `out`. Allocation-free.

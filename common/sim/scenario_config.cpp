@@ -58,7 +58,9 @@ std::string describe_arena(const ScenarioConfig& config) {
     text << "fixed arena: " << config.arena.obstacles.size() << " cylinders, circle crossing" << jitter;
     return text.str();
   }
-  text << "random arenas: " << r.min_obstacles << "-" << r.max_obstacles << " cylinders of "
+  text << "random arenas: ";
+  if (r.max_agents > 0) text << r.min_agents << "-" << r.max_agents << " robots, ";
+  text << r.min_obstacles << "-" << r.max_obstacles << " cylinders of "
        << r.min_obstacle_radius << "-" << r.max_obstacle_radius << " m, layouts ";
   for (std::size_t k = 0; k < r.layouts.size(); ++k) {
     text << (k > 0 ? "+" : "") << to_string(r.layouts[k]);
@@ -117,6 +119,13 @@ void validate_random_arena(const ScenarioConfig& config) {
   require_non_negative(context, "obstacle_gap", r.obstacle_gap);
   require_non_negative(context, "clearance_margin", r.clearance_margin);
   require_int_in_range(context, "max_tries", r.max_tries, 1, 1000000);
+  const bool agents_unset = r.min_agents == 0 && r.max_agents == 0;
+  if (!agents_unset && !(r.min_agents >= 1 && r.min_agents <= r.max_agents &&
+                         r.max_agents <= config.agents.num_agents)) {
+    random_error("agents", range_text(r.min_agents, r.max_agents),
+                 "a count range [min, max] with 1 <= min <= max <= agents.num_agents (" +
+                     std::to_string(config.agents.num_agents) + ", the arena's robots)");
+  }
   if (r.layouts.empty()) {
     throw ConfigError("arena.random.layouts = []: must name at least one of circle, pairs, swap");
   }
@@ -320,6 +329,7 @@ void read_random_arena(FieldReader& arena, RandomArenaConfig& random) {
   reader.read("enabled", random.enabled);
   read_range(reader, "obstacles", random.min_obstacles, random.max_obstacles);
   read_range(reader, "obstacle_radius", random.min_obstacle_radius, random.max_obstacle_radius);
+  read_range(reader, "agents", random.min_agents, random.max_agents);
   reader.read("wall_margin", random.wall_margin);
   reader.read("obstacle_gap", random.obstacle_gap);
   reader.read("clearance_margin", random.clearance_margin);
@@ -399,6 +409,7 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   observation.read("goal_scale", config.observation.goal_scale);
   observation.read("goal_distance_clip", config.observation.goal_distance_clip);
   observation.read("near_goal_radius", config.observation.near_goal_radius);
+  observation.read("obstacle_radius", config.observation.obstacle_radius);
   observation.finish();
 
   FieldReader physics = root.child("physics");

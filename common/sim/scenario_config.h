@@ -102,6 +102,15 @@ struct RandomArenaConfig {
   double min_start_goal_distance = 1.0;
   /// Rejection-sampling bound (see above), in [1, 1000000].
   int max_tries = 1000;
+  /// Robots per episode, inclusive range (`agents: [min, max]`); 0, 0 (the
+  /// default) = all agents.num_agents in every episode. When set,
+  /// 1 <= min <= max <= agents.num_agents: with min < max each episode first
+  /// draws its count n (uniform), then everything above for n robots. Agents
+  /// 0..n-1 take part; the others sit the episode out: no body, zero
+  /// observation rows, no transitions (StepResult::active_before 0), not in
+  /// the metrics (Arena::episode_agents()).
+  int min_agents = 0;
+  int max_agents = 0;
 };
 
 struct ArenaConfig {
@@ -214,6 +223,10 @@ struct ObservationConfig {
   double goal_distance_clip = 2.0;
   /// The near-goal feature is min(d, near_goal_radius) / near_goal_radius, metres.
   double near_goal_radius = 0.2;
+  /// Each observed cylinder's radius in its slot, cylinders ranked and
+  /// perceived by surface distance (ObservationSpec::obstacle_radius): for
+  /// arenas whose cylinders differ in size. Off: the paper's observation.
+  bool obstacle_radius = false;
 };
 
 struct PhysicsConfig {

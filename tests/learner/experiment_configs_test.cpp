@@ -64,7 +64,7 @@ Kind kind_of(const std::string& path) {
   if (name.rfind("cluster_", 0) == 0) return Kind::kCluster;
   if (name == "gateway.yaml") return Kind::kGateway;
   if (name == "lab_emulator.yaml") return Kind::kLabEmulator;
-  if (name == "heldout_layouts.yaml" || name.rfind("scenario_", 0) == 0) return Kind::kScenario;
+  if (name.rfind("heldout_layouts", 0) == 0 || name.rfind("scenario_", 0) == 0) return Kind::kScenario;
   if (config_file_has_stages(path)) return Kind::kStaged;
   if (config_file_selects_ppo(path)) return Kind::kPpo;
   return Kind::kTrainer;

@@ -137,5 +137,17 @@ TEST_F(LearnedPolicyFactoryTest, RefusesMissingCorruptTruncatedAndMismatchedFile
   EXPECT_NE(error.find("-> 3"), std::string::npos) << error;
 }
 
+// Every shipped policy file (docs/results) carries the hash of the paper's
+// observation: a new observation field must leave that hash alone while off,
+// and a spec with it on must refuse those files.
+TEST(PolicyFactoryTest, ShippedPoliciesLoadAndTheRadiusFeatureRefusesThem) {
+  const ScenarioConfig scenario = load_scenario_config("deploy/configs/scenario_10.yaml");
+  const std::string file = "docs/results/final/10_mact_s1/policy.bin";
+  EXPECT_EQ(make_error({"mact", file}, scenario), "");
+  ScenarioConfig with_radius = scenario;
+  with_radius.observation.obstacle_radius = true;
+  EXPECT_NE(make_error({"mact", file}, with_radius).find(file), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mact::common

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/sim/arena.h"
@@ -240,6 +241,83 @@ TEST(LayoutTest, RandomCircleLayoutHasTheFixedArenaStarts) {
   }
 }
 
+// arena.random.agents: each episode its own robot count; the robots sitting
+// it out are nowhere (no transitions, zero rows, not seen, not in the metrics).
+TEST(LayoutTest, RandomAgentCountPerEpisode) {
+  const ScenarioConfig parsed =
+      scenario_config_from_yaml(YAML::Load("arena: {random: {enabled: true, agents: [8, 10]}}\n"), "test.yaml");
+  EXPECT_EQ(parsed.arena.random.min_agents, 8);
+  EXPECT_EQ(parsed.arena.random.max_agents, 10);
+  ScenarioConfig config = random_config();
+  config.arena.random.min_agents = 8;
+  config.arena.random.max_agents = 10;
+  ASSERT_EQ(error_of(config), "");
+  std::vector<int> seen(11, 0);
+  for (std::uint64_t seed = 0; seed < 300; ++seed) {
+    Rng rng(seed);
+    const RandomLayout layout = draw_random_layout(config, rng);
+    const auto n = layout.agents.starts.size();
+    ASSERT_GE(n, 8U);
+    ASSERT_LE(n, 10U);
+    EXPECT_EQ(layout.agents.goals.size(), n);
+    EXPECT_EQ(layout.agents.heading_offsets.size(), n);
+    ++seen[n];
+  }
+  for (int n = 8; n <= 10; ++n) EXPECT_GT(seen[static_cast<std::size_t>(n)], 70) << n;  // ~100 each
+
+  Arena arena(config);
+  const int slots = arena.num_agents();
+  const int dim = arena.obs_dim();
+  EXPECT_EQ(slots, 10);
+  std::vector<float> actions(static_cast<std::size_t>(2 * slots), 0.5F);
+  int episodes_with_fewer = 0;
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    arena.reset(derive_seed(11, seed));
+    const int n = arena.episode_agents();
+    episodes_with_fewer += n < slots ? 1 : 0;
+    for (int t = 0; t < 40 && !arena.done(); ++t) {
+      for (int i = 0; i < n; ++i) {
+        const auto g = go_to_goal(arena.agent_kinematics(i), arena.goal(i));
+        actions[static_cast<std::size_t>(2 * i)] = g[0];
+        actions[static_cast<std::size_t>(2 * i + 1)] = g[1];
+      }
+      arena.step(actions.data());
+      const StepResult& r = arena.last_step();
+      for (int i = n; i < slots; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        EXPECT_EQ(r.active_before[u], 0) << i;
+        EXPECT_EQ(r.reward[u], 0.0F) << i;
+        EXPECT_FALSE(arena.agent_active(i));
+        const float* row = arena.observations() + static_cast<std::ptrdiff_t>(i) * dim;
+        EXPECT_TRUE(std::all_of(row, row + dim, [](float x) { return x == 0.0F; })) << i;
+      }
+      if (t == 0) {
+        for (int i = 0; i < n; ++i) EXPECT_EQ(r.active_before[static_cast<std::size_t>(i)], 1) << i;
+      }
+    }
+    EXPECT_EQ(arena.metrics().agents.size(), static_cast<std::size_t>(n));
+  }
+  EXPECT_GE(episodes_with_fewer, 6);
+
+  // One count: no draw, the layouts of a config without the range.
+  ScenarioConfig ten = random_config();
+  ten.arena.random.min_agents = ten.arena.random.max_agents = 10;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Rng a(seed);
+    Rng b(seed);
+    EXPECT_TRUE(same_layout(draw_random_layout(ten, a), draw_random_layout(random_config(), b))) << seed;
+  }
+  // Bad ranges name the field.
+  for (const auto& [lo, hi] : std::vector<std::pair<int, int>>{{0, 8}, {9, 8}, {8, 11}}) {
+    ScenarioConfig bad = random_config();
+    bad.arena.random.min_agents = lo;
+    bad.arena.random.max_agents = hi;
+    EXPECT_NE(error_of(bad).find("arena.random.agents = [" + std::to_string(lo) + ", " + std::to_string(hi) + "]"),
+              std::string::npos)
+        << error_of(bad);
+  }
+}
+
 TEST(LayoutTest, ImpossibleRangesAreConfigErrorsNamingTheField) {
   ScenarioConfig c = random_config();
   c.arena.random.min_obstacles = 3;
@@ -325,8 +403,23 @@ TEST(LayoutTest, ShippedRandomScenariosLoad) {
   for (const char* path : {"deploy/configs/scenario_10.yaml", "deploy/configs/scenario_5.yaml"}) {
     EXPECT_FALSE(load_scenario_config(path).arena.random.enabled) << path;
   }
+  EXPECT_EQ(heldout.arena.random.min_agents, 8);
+  EXPECT_EQ(heldout.arena.random.max_agents, 10);
   EXPECT_EQ(describe_arena(heldout),
-            "random arenas: 5-7 cylinders of 0.06-0.14 m, layouts pairs+swap (no jitter)");
+            "random arenas: 8-10 robots, 5-7 cylinders of 0.06-0.14 m, layouts pairs+swap (no jitter)");
+  // The 10-robot held-out set of docs/RESULTS.md sections 13-14: the same draws as before the count existed.
+  const ScenarioConfig ten = load_scenario_config("deploy/configs/experiments/heldout_layouts_10_agents.yaml");
+  EXPECT_EQ(describe_arena(ten), "random arenas: 10-10 robots, 5-7 cylinders of 0.06-0.14 m, layouts pairs+swap (no jitter)");
+  ScenarioConfig ten_unset = ten;
+  ten_unset.arena.random.min_agents = ten_unset.arena.random.max_agents = 0;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Rng a(seed);
+    Rng b(seed);
+    EXPECT_TRUE(same_layout(draw_random_layout(ten, a), draw_random_layout(ten_unset, b))) << seed;
+  }
+  const ScenarioConfig radius = load_scenario_config("deploy/configs/heldout_layouts_radius.yaml");
+  EXPECT_TRUE(radius.observation.obstacle_radius);
+  EXPECT_EQ(describe_arena(radius), describe_arena(heldout));
   EXPECT_EQ(describe_arena(load_scenario_config("deploy/configs/scenario_10.yaml")),
             "fixed arena: 5 cylinders, circle crossing (jitter)");
 }

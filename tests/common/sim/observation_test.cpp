@@ -206,5 +206,71 @@ TEST(ObservationTest, EveryFieldChangesTheHash) {
   EXPECT_NE(make_observation_spec(other).hash(), base.hash());
 }
 
+// The radius feature (observation.obstacle_radius): 4 floats per obstacle
+// slot, cylinders ranked and perceived by their surface.
+struct RadiusScene : Scene {
+  RadiusScene() {
+    config.observation.obstacle_radius = true;
+    spec = make_observation_spec(config);
+    out.assign(static_cast<std::size_t>(spec.dim()), -7.0F);
+  }
+  float obstacle(int slot, int feature) const {
+    return out[static_cast<std::size_t>(spec.obstacle_offset() + 4 * slot + feature)];
+  }
+};
+
+TEST(ObservationTest, RadiusFeatureAddsOneFloatPerObstacleSlot) {
+  const RadiusScene scene;
+  EXPECT_EQ(scene.spec.obstacle_features(), 4);
+  EXPECT_EQ(scene.spec.dim(), 6 + 6 + 5 * 6 + 4 * 3 + 4);
+  EXPECT_EQ(scene.spec.obstacle_offset(), 42);
+  EXPECT_EQ(scene.spec.wall_offset(), 54);
+  EXPECT_NE(scene.spec.hash(), make_observation_spec(ScenarioConfig{}).hash());
+}
+
+TEST(ObservationTest, RadiusFeatureRanksCylindersBySurface) {
+  RadiusScene scene;
+  // Centre 0.30 m away, radius 0.14 (surface 0.16 m); centre 0.25 m, radius 0.05
+  // (surface 0.20 m); centre 0.52 m, radius 0.14 (surface 0.38 m: seen, though
+  // its centre is out of range); centre 0.56, radius 0.14 (surface 0.42: not).
+  scene.obstacles = {{0.25, 0.0, 0.05}, {0.0, 0.30, 0.14}, {-0.52, 0.0, 0.14}, {0.0, -0.56, 0.14}};
+  scene.build({}, {0.5, 0.0});
+  EXPECT_NEAR(scene.obstacle(0, 1), 0.30 / 0.4, 1e-6);  // the large one first
+  EXPECT_NEAR(scene.obstacle(0, 2), 0.14 / 0.4, 1e-6);
+  EXPECT_EQ(scene.obstacle(0, 3), 1.0F);
+  EXPECT_NEAR(scene.obstacle(1, 0), 0.25 / 0.4, 1e-6);
+  EXPECT_NEAR(scene.obstacle(1, 2), 0.05 / 0.4, 1e-6);
+  EXPECT_NEAR(scene.obstacle(2, 0), -0.52 / 0.4, 1e-6);
+  EXPECT_EQ(scene.obstacle(2, 3), 1.0F);
+  // Without the feature: the small one first (nearest centre), the far one unseen.
+  Scene plain;
+  plain.obstacles = scene.obstacles;
+  plain.build({}, {0.5, 0.0});
+  EXPECT_NEAR(plain.obstacle(0, 0), 0.25 / 0.4, 1e-6);
+  EXPECT_NEAR(plain.obstacle(1, 1), 0.30 / 0.4, 1e-6);
+  EXPECT_EQ(plain.obstacle(2, 2), 0.0F);
+}
+
+TEST(ObservationTest, RadiusFeatureSlotLimitsRefuseAnotherCylinder) {
+  RadiusScene scene;
+  const std::vector<float> limits = slot_jump_limits(scene.spec, 0.25F);
+  ASSERT_EQ(limits.size(), scene.out.size());
+  for (int m = 0; m < scene.spec.max_obstacles; ++m) {
+    const auto first = static_cast<std::size_t>(scene.spec.obstacle_offset() + 4 * m);
+    EXPECT_EQ(limits[first], 0.25F);
+    EXPECT_EQ(limits[first + 2], 0.0F);  // the radius: any change is another cylinder
+    EXPECT_EQ(limits[first + 3], 0.5F);  // presence
+  }
+  // Two cylinders at the same place, 2 mm apart in radius: not the same object.
+  scene.obstacles = {{0.0, 0.3, 0.100}};
+  scene.build({}, {0.5, 0.0});
+  const std::vector<float> before = scene.out;
+  scene.obstacles = {{0.0, 0.3, 0.102}};
+  scene.build({}, {0.5, 0.0});
+  int jumped = 0;
+  for (std::size_t j = 0; j < before.size(); ++j) jumped += std::abs(before[j] - scene.out[j]) > limits[j] ? 1 : 0;
+  EXPECT_EQ(jumped, 1);
+}
+
 }  // namespace
 }  // namespace mact::common
