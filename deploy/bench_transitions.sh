@@ -8,10 +8,10 @@
 # the other, UDP only (multihost_udp.xml without shared memory) with a
 # discovery server. Prints the learner's ingest line and the actors' policy
 # publish -> applied latencies, and checks that every chunk sent was accepted.
-# usage: deploy/bench_transitions.sh [ACTORS=1] [TRANSITIONS_PER_ACTOR=2000000] [CHUNK_LENGTH=50] [shm|udp]
+# usage: deploy/bench_transitions.sh [ACTORS=1] [TRANSITIONS_PER_ACTOR=10000000] [CHUNK_LENGTH=50] [shm|udp]
 case "${1:-}" in -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;; esac
 set -eu
-actors=${1:-1}; per_actor=${2:-2000000}; chunk=${3:-50}; transport=${4:-shm}
+actors=${1:-1}; per_actor=${2:-10000000}; chunk=${3:-50}; transport=${4:-shm}
 cd "$(dirname "$0")/.."
 if [ -z "${MACT_BENCH_IN_NS:-}" ]; then
   export MACT_BENCH_IN_NS=1
