@@ -69,7 +69,7 @@ struct LabEmulatorConfig {
   /// Physics steps per second (the arena's dt = 1 / physics_rate), Hz, in
   /// [10, 1000] and >= mocap.rate. Paced in real time.
   double physics_rate = 240.0;
-  MocapConfig mocap;
+  MocapSimConfig mocap;
   MocapOutput mocap_output = MocapOutput::kMact;
   /// ROS 2 poses go to rt/<ros2_prefix>/<body>/pose (vrpn_mocap's names).
   std::string ros2_prefix = "vrpn_mocap";

@@ -20,7 +20,7 @@ double uniform_open_closed(common::Rng& rng) { return (static_cast<double>(rng()
 
 }  // namespace
 
-void MocapConfig::validate(const std::string& context) const {
+void MocapSimConfig::validate(const std::string& context) const {
   common::require_in_range(context, "mocap_rate", rate, 1.0, 1000.0);
   common::require_in_range(context, "noise", noise, 0.0, 0.1);
   common::require_in_range(context, "yaw_noise", yaw_noise, 0.0, 1.0);
@@ -28,7 +28,7 @@ void MocapConfig::validate(const std::string& context) const {
   common::require_in_range(context, "drop", drop, 0.0, 1.0);
 }
 
-MocapSampler::MocapSampler(const MocapConfig& config, std::vector<HideRule> hide, std::uint64_t seed)
+MocapSampler::MocapSampler(const MocapSimConfig& config, std::vector<HideRule> hide, std::uint64_t seed)
     : config_(config), hide_(std::move(hide)), rng_(seed) {
   config_.validate("mocap");
 }

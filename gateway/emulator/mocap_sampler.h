@@ -27,7 +27,7 @@
 
 namespace mact::gateway {
 
-struct MocapConfig {
+struct MocapSimConfig {
   /// Frames per second, in [1, 1000].
   double rate = 120.0;
   /// Gaussian standard deviation on x and y (each), metres, in [0, 0.1].
@@ -77,7 +77,7 @@ struct MocapCounters {
 class MocapSampler {
  public:
   /// Validates `config` (ConfigError); `seed` fixes the noise and drops.
-  MocapSampler(const MocapConfig& config, std::vector<HideRule> hide, std::uint64_t seed);
+  MocapSampler(const MocapSimConfig& config, std::vector<HideRule> hide, std::uint64_t seed);
 
   /// True when the next frame slot has come at simulated time `time` (seconds).
   bool capture_due(double time) const;
@@ -94,12 +94,12 @@ class MocapSampler {
   /// Frames captured and not released yet.
   std::size_t queued() const { return queue_.size(); }
   const MocapCounters& counters() const { return counters_; }
-  const MocapConfig& config() const { return config_; }
+  const MocapSimConfig& config() const { return config_; }
 
  private:
   double standard_normal();
 
-  MocapConfig config_;
+  MocapSimConfig config_;
   std::vector<HideRule> hide_;
   common::Rng rng_;
   // Box-Muller makes two normals at a time; the second waits here.

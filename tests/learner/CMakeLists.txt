@@ -21,7 +21,7 @@ mact_add_test(NAME learner_training_stages_run_test SOURCES training_stages_run_
   LIBS mact::local_trainer LABEL learning TIMEOUT 300)
 # Every shipped config loads with its reader; experiment configs are overlays with their own
 # output folders and no start in runs/ (issue 12, "Config overlays"; unit, well under a second)
-mact_add_test(NAME learner_experiment_configs_test SOURCES experiment_configs_test.cpp lab_emulator_reader.cpp
+mact_add_test(NAME learner_experiment_configs_test SOURCES experiment_configs_test.cpp
   LIBS mact::local_trainer mact::ppo mact::cluster mact::gateway mact::lab_emulator mact::baselines
   LABEL unit TIMEOUT 60)
 # MACT through the in-process trainer on a short run: relative tolerance binds, the reference

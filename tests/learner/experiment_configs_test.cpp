@@ -24,12 +24,12 @@
 #include "common/sim/scenario_config.h"
 #include "common/util/yaml_fields.h"
 #include "deploy/tools/cluster_config.h"
+#include "gateway/emulator/lab_emulator.h"
 #include "gateway/gateway_config.h"
 #include "learner/local_trainer.h"
 #include "learner/ppo_trainer.h"
 #include "learner/training_stages.h"
 #include "tests/common/process/process_test_util.h"
-#include "tests/learner/lab_emulator_reader.h"
 
 namespace mact::learner {
 namespace {
@@ -143,7 +143,7 @@ LoadedConfig load_config(const std::string& path) {
       gateway::load_gateway_config(path);
       break;
     case Kind::kLabEmulator:
-      testing::read_lab_emulator_config(path);
+      gateway::load_lab_emulator_config(path);
       break;
   }
   return loaded;

@@ -49,7 +49,7 @@ Moments moments(const std::vector<double>& v) {
 }
 
 TEST(MocapSamplerTest, NoiseHasTheConfiguredStandardDeviation) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.noise = 0.002;
   config.yaw_noise = 0.03;
   config.drop = 0.0;
@@ -81,7 +81,7 @@ TEST(MocapSamplerTest, NoiseHasTheConfiguredStandardDeviation) {
 }
 
 TEST(MocapSamplerTest, ZeroNoiseReportsTheTruth) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.noise = 0.0;
   config.yaw_noise = 0.0;
   config.drop = 0.0;
@@ -97,7 +97,7 @@ TEST(MocapSamplerTest, ZeroNoiseReportsTheTruth) {
 }
 
 TEST(MocapSamplerTest, DropFractionIsTheConfiguredProbability) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.drop = 0.1;
   config.latency = 0.0;  // every frame captured is released at once
   MocapSampler sampler(config, {}, 11);
@@ -122,7 +122,7 @@ TEST(MocapSamplerTest, DropFractionIsTheConfiguredProbability) {
 }
 
 TEST(MocapSamplerTest, FramesAreReleasedOneLatencyAfterCaptureAtTheRate) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.latency = 0.05;
   config.rate = 100.0;  // not a divisor of the physics rate: slots fall between steps
   MocapSampler sampler(config, {}, 3);
@@ -146,7 +146,7 @@ TEST(MocapSamplerTest, FramesAreReleasedOneLatencyAfterCaptureAtTheRate) {
 }
 
 TEST(MocapSamplerTest, ZeroLatencyReleasesAtCapture) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.latency = 0.0;
   MocapSampler sampler(config, {}, 3);
   std::vector<double> released_at;
@@ -157,7 +157,7 @@ TEST(MocapSamplerTest, ZeroLatencyReleasesAtCapture) {
 }
 
 TEST(MocapSamplerTest, LateCallerSkipsMissedSlotsInsteadOfBunchingThem) {
-  MocapConfig config;
+  MocapSimConfig config;
   MocapSampler sampler(config, {}, 3);
   ASSERT_TRUE(sampler.capture_due(0.0));
   sampler.capture(0.0, 0, bodies(1));
@@ -170,7 +170,7 @@ TEST(MocapSamplerTest, LateCallerSkipsMissedSlotsInsteadOfBunchingThem) {
 }
 
 TEST(MocapSamplerTest, HiddenBodyStopsAtItsTimeAndOthersAreUntouched) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.drop = 0.0;
   MocapSampler plain(config, {}, 5);
   MocapSampler hiding(config, {{1, 0.5}}, 5);
@@ -202,7 +202,7 @@ TEST(MocapSamplerTest, HiddenBodyStopsAtItsTimeAndOthersAreUntouched) {
 }
 
 TEST(MocapSamplerTest, SameSeedSameFramesOtherSeedOtherNoise) {
-  const MocapConfig config;
+  const MocapSimConfig config;
   MocapSampler a(config, {}, 9), b(config, {}, 9), c(config, {}, 10);
   const std::vector<MocapFrame> fa = run(a, bodies(3), 240), fb = run(b, bodies(3), 240), fc = run(c, bodies(3), 240);
   ASSERT_EQ(fa.size(), fb.size());
@@ -216,10 +216,10 @@ TEST(MocapSamplerTest, SameSeedSameFramesOtherSeedOtherNoise) {
 }
 
 TEST(MocapSamplerTest, ConfigIsValidated) {
-  MocapConfig config;
+  MocapSimConfig config;
   config.rate = 0.5;
   EXPECT_THROW(MocapSampler(config, {}, 1), common::ConfigError);
-  config = MocapConfig{};
+  config = MocapSimConfig{};
   config.drop = 1.5;
   try {
     config.validate("lab.yaml");
@@ -227,7 +227,7 @@ TEST(MocapSamplerTest, ConfigIsValidated) {
   } catch (const common::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("lab.yaml.drop"), std::string::npos) << e.what();
   }
-  config = MocapConfig{};
+  config = MocapSimConfig{};
   config.noise = std::nan("");
   EXPECT_THROW(config.validate("x"), common::ConfigError);
 }
