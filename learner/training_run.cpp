@@ -1,6 +1,10 @@
 #include "learner/training_run.h"
 
+#include <exception>
 #include <filesystem>
+#include <vector>
+
+#include <spdlog/spdlog.h>
 
 #include "actor/evaluation.h"
 #include "common/check.h"
@@ -25,10 +29,19 @@ TrainingRun::TrainingRun(const std::string& output_dir, int eval_episodes, std::
       episodes_started_(static_cast<std::size_t>(num_arenas), 1),
       progress_seconds_(progress_seconds) {
   MACT_CHECK(num_arenas > 0) << "TrainingRun: num_arenas = " << num_arenas;
+  if (append_curve) {
+    const std::string path = output_dir + "/curve.csv";
+    try {
+      const std::vector<CurvePoint> rows = read_curve(path);
+      if (!rows.empty()) seconds_offset_ = last_progress_ = rows.back().wall_seconds;
+    } catch (const std::exception& e) {
+      spdlog::warn("{}: wall seconds start at 0 again ({})", path, e.what());
+    }
+  }
 }
 
 double TrainingRun::seconds() const {
-  return std::chrono::duration<double>(Clock::now() - start_).count();
+  return seconds_offset_ + std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
 CurvePoint TrainingRun::evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,

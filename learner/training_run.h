@@ -21,11 +21,14 @@ class TrainingRun {
  public:
   /// Creates `output_dir` and its curve.csv (throws ConfigError when it cannot)
   /// and starts the clock. `seed` is the run seed; `num_arenas` > 0.
-  /// `append_curve`: keep the rows of an existing curve.csv (a resumed learner).
+  /// `append_curve`: keep the rows of an existing curve.csv (a resumed
+  /// learner); the wall clock then continues from its last row's
+  /// wall_seconds (the time from that row to the restart is not counted; a
+  /// curve that cannot be read starts the clock at 0, with a warning).
   TrainingRun(const std::string& output_dir, int eval_episodes, std::uint64_t seed, int num_arenas,
               double progress_seconds, bool append_curve = false);
 
-  /// Wall seconds since construction.
+  /// Wall seconds since construction, plus the resumed curve's last wall_seconds.
   double seconds() const;
 
   /// Runs the evaluation protocol (actor::evaluate, stop mode, deterministic
@@ -56,6 +59,7 @@ class TrainingRun {
   using Clock = std::chrono::steady_clock;
   CurveWriter curve_;
   Clock::time_point start_;
+  double seconds_offset_ = 0.0;
   std::vector<std::uint64_t> eval_seeds_;
   std::uint64_t seed_;
   std::vector<std::uint64_t> episodes_started_;

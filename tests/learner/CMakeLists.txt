@@ -24,6 +24,9 @@ mact_add_test(NAME learner_training_stages_run_test SOURCES training_stages_run_
 mact_add_test(NAME learner_experiment_configs_test SOURCES experiment_configs_test.cpp
   LIBS mact::local_trainer mact::ppo mact::cluster mact::gateway mact::lab_emulator mact::baselines
   LABEL unit TIMEOUT 60)
+# A resumed learner's wall clock continues its curve (unit)
+mact_add_test(NAME learner_training_run_test SOURCES training_run_test.cpp LIBS mact::local_trainer
+  LABEL unit TIMEOUT 60)
 # MACT through the in-process trainer on a short run: relative tolerance binds, the reference
 # M = 0.1 does not, the slot guard acts, SAC mixes nothing (unit; a few seconds)
 mact_add_test(NAME learner_mact_trainer_test SOURCES mact_trainer_test.cpp LIBS mact::local_trainer
