@@ -60,22 +60,24 @@ Vec2 ObservationView::neighbour_velocity(int k) const {
   return {relative.x + v(), relative.y};
 }
 
-bool ObservationView::obstacle_present(int k) const {
+const float* ObservationView::obstacle_slot(int k) const {
   MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
-  const int features = spec_.obstacle_features();
-  return obs_[spec_.obstacle_offset() + features * k + features - 1] > 0.5F;
+  return obs_ + spec_.obstacle_offset() + spec_.obstacle_features() * k;
+}
+
+bool ObservationView::obstacle_present(int k) const {
+  return obstacle_slot(k)[spec_.obstacle_features() - 1] > 0.5F;  // presence is the slot's last float
 }
 
 Vec2 ObservationView::obstacle_position(int k) const {
-  MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
-  const float* slot = obs_ + spec_.obstacle_offset() + spec_.obstacle_features() * k;
+  const float* slot = obstacle_slot(k);
   return {slot[0] * spec_.perception_range, slot[1] * spec_.perception_range};
 }
 
 std::optional<double> ObservationView::obstacle_radius(int k) const {
-  MACT_CHECK(k >= 0 && k < spec_.max_obstacles) << "obstacle slot " << k;
+  const float* slot = obstacle_slot(k);
   if (!spec_.obstacle_radius) return std::nullopt;
-  return obs_[spec_.obstacle_offset() + spec_.obstacle_features() * k + 2] * spec_.perception_range;
+  return slot[2] * spec_.perception_range;
 }
 
 double ObservationView::wall_distance(int k) const {

@@ -67,6 +67,9 @@ class ObservationView {
   Vec2 to_robot_frame(Vec2 world) const;
 
  private:
+  /// Obstacle slot k's first float (checks k).
+  const float* obstacle_slot(int k) const;
+
   const ObservationSpec& spec_;
   const float* obs_;
 };

@@ -299,19 +299,14 @@ OrcaPolicy::OrcaPolicy(const ScenarioConfig& scenario, const OrcaConfig& config)
   double physical = 0.0;
   for (const Obstacle& o : scenario.arena.obstacles) physical = std::max(physical, o.radius);
   if (scenario.arena.obstacles.empty()) physical = 0.1;
-  const double combined =
-      std::max(scenario.agents.radius + physical, scenario.danger.obstacle_distance) +
-      config_.obstacle_margin;
-  disc_radius_ = std::max(combined - agent_radius_, 0.0);
+  disc_radius_ = disc_radius(physical, scenario.danger.obstacle_distance);
   neighbours_.reserve(static_cast<std::size_t>(ObservationSpec::kMaxSlots));
   discs_.reserve(static_cast<std::size_t>(ObservationSpec::kMaxSlots));
   walls_.reserve(ObservationSpec::kWallFeatures);
 }
 
-double OrcaPolicy::disc_radius(double radius) const {
-  const double combined = std::max(scenario_.agents.radius + radius,
-                                   scenario_.danger.obstacle_danger_distance(radius)) +
-                          config_.obstacle_margin;
+double OrcaPolicy::disc_radius(double radius, double danger_distance) const {
+  const double combined = std::max(scenario_.agents.radius + radius, danger_distance) + config_.obstacle_margin;
   return std::max(combined - agent_radius_, 0.0);
 }
 
@@ -337,7 +332,9 @@ Vec2 OrcaPolicy::holonomic_velocity(const ObservationView& observation) {
   for (int k = 0; k < observation.max_obstacles(); ++k) {
     if (!observation.obstacle_present(k)) continue;
     const std::optional<double> radius = observation.obstacle_radius(k);
-    discs_.push_back({observation.obstacle_position(k), radius ? disc_radius(*radius) : disc_radius_});
+    discs_.push_back({observation.obstacle_position(k),
+                      radius ? disc_radius(*radius, scenario_.danger.obstacle_danger_distance(*radius))
+                             : disc_radius_});
   }
   walls_.clear();
   for (int k = 0; k < ObservationSpec::kWallFeatures; ++k) {

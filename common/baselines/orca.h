@@ -179,8 +179,9 @@ class OrcaPolicy final : public ObservationPolicy {
 
  private:
   /// The disc ORCA avoids for a cylinder of `radius` metres (beside the robot's
-  /// own agent_radius_): its body or its danger distance, plus the margin.
-  double disc_radius(double radius) const;
+  /// own agent_radius_): its body or `danger_distance` (to its centre),
+  /// whichever is larger, plus the margin.
+  double disc_radius(double radius, double danger_distance) const;
 
   ScenarioConfig scenario_;
   OrcaConfig config_;
