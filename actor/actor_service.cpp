@@ -66,10 +66,10 @@ void ActorService::run() {
   namespace dds = common::dds;
   using Clock = std::chrono::steady_clock;
   const dds::ServiceConfig& sc = config_.service;
-  RolloutConfig rollout_config = config_.rollout;
+  common::RolloutConfig rollout_config = config_.rollout;
   rollout_config.seed = common::derive_seed(common::derive_seed(config_.base_seed, 1000 + rollout_config.actor_id),
                                             rollout_config.incarnation);
-  Rollout rollout(config_.scenario, rollout_config);
+  common::Rollout rollout(config_.scenario, rollout_config);
   common::Rng rng(common::derive_seed(rollout_config.seed, 7));
 
   dds::Participant participant(sc.domain);
@@ -257,7 +257,7 @@ void ActorService::run() {
       dds::to_msg(chunk, pending.back());
     }
     flush();
-    for (const EpisodeResult& episode : rollout.finished_episodes()) {
+    for (const common::EpisodeResult& episode : rollout.finished_episodes()) {
       ++counters_.episodes;
       if (episode.metrics.success) ++counters_.episodes_succeeded;
       episode_msg.actor_id(rollout_config.actor_id);

@@ -18,7 +18,7 @@
 #include <cstdint>
 #include <string>
 
-#include "actor/rollout.h"
+#include "common/rollout/rollout.h"
 #include "common/dds/service_config.h"
 #include "common/replay/incarnation.h"
 #include "common/sim/scenario_config.h"
@@ -28,7 +28,7 @@ namespace mact::actor {
 struct ActorServiceConfig {
   std::string scenario_path = "deploy/configs/scenario_10.yaml";
   common::ScenarioConfig scenario;  ///< training scenario (arrival mode applied)
-  RolloutConfig rollout;            ///< actor_id, incarnation and seed set by the caller
+  common::RolloutConfig rollout;            ///< actor_id, incarnation and seed set by the caller
   std::uint64_t base_seed = 1;      ///< the run seed; rollout.seed derives from it, the id and incarnation
   std::int64_t warmup_env_steps = 2000;  ///< random actions for this actor's first env steps, >= 0
   common::dds::ServiceConfig service;

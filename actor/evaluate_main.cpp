@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "actor/evaluation_report.h"
 #include "common/baselines/baselines_config.h"
 #include "common/policy/policy_factory.h"
@@ -47,7 +47,7 @@ void write_trajectories(const std::string& out_dir, const std::string& name,
                         const std::vector<PolicySpec>& specs,
                         const mact::common::BaselinesConfig& baselines, int seed_index) {
   const std::uint64_t seed =
-      mact::actor::evaluation_seeds(seed_index + 1)[static_cast<std::size_t>(seed_index)];
+      mact::common::evaluation_seeds(seed_index + 1)[static_cast<std::size_t>(seed_index)];
   mact::actor::TrajectoryPlot plot;
   plot.title = name + ", evaluation seed #" + std::to_string(seed_index);
   plot.png_path = out_dir + "/trajectory_" + name + ".png";
@@ -66,8 +66,8 @@ void write_trajectories(const std::string& out_dir, const std::string& name,
     const std::unique_ptr<mact::common::Policy> policy =
         mact::common::make_policy(spec, scenario, baselines);
     mact::common::EpisodeMetrics metrics;
-    const mact::actor::Trajectory trajectory =
-        mact::actor::record_trajectory(scenario, *policy, seed, &metrics);
+    const mact::common::Trajectory trajectory =
+        mact::common::record_trajectory(scenario, *policy, seed, &metrics);
     const std::string csv = out_dir + "/trajectory_" + name + "_" + spec.name + ".csv";
     mact::actor::write_text_file(csv, mact::actor::format_trajectory_csv(trajectory));
     plot.policy_names.push_back(spec.name + (metrics.success ? " (success, " : " (failed, ") +
@@ -107,7 +107,7 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
   // it has loaded (so a bad file is reported by the loader).
   std::vector<std::string> sha256(specs.size());
 
-  const std::vector<std::uint64_t> seeds = mact::actor::evaluation_seeds(episodes);
+  const std::vector<std::uint64_t> seeds = mact::common::evaluation_seeds(episodes);
   std::vector<mact::actor::ScenarioEvaluation> evaluations;
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& path : scenario_paths) {
@@ -127,7 +127,7 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
       result.policy = spec.name;
       result.policy_file = spec.file;
       result.policy_sha256 = sha256[i];
-      result.result = mact::actor::evaluate(scenario, *policy, seeds, parallel);
+      result.result = mact::common::evaluate(scenario, *policy, seeds, parallel);
       result.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::printf("%s / %s: %d episodes, success %.3f, %.1f s\n", evaluation.scenario.c_str(),
                   spec.name.c_str(), episodes, result.result.summary.success_rate, result.wall_seconds);
@@ -144,8 +144,8 @@ int run(const std::vector<std::string>& policy_texts, const std::vector<std::str
 
   const std::vector<mact::actor::ReportRow> rows = mact::actor::build_report(evaluations);
   std::printf("\n%s", mact::actor::format_table(rows).c_str());
-  std::printf("evaluation seeds: the first %d of actor::evaluation_seeds (base 0x%llx); total %.1f s\n",
-              episodes, static_cast<unsigned long long>(mact::actor::kEvaluationSeedBase), total);
+  std::printf("evaluation seeds: the first %d of common::evaluation_seeds (base 0x%llx); total %.1f s\n",
+              episodes, static_cast<unsigned long long>(mact::common::kEvaluationSeedBase), total);
   make_output_dir(out_dir);
   mact::actor::write_text_file(out_dir + "/results.csv", mact::actor::format_csv(rows));
   mact::actor::write_text_file(out_dir + "/results.json", mact::actor::format_json(rows));

@@ -81,17 +81,17 @@ std::string common_note(std::span<const ReportRow> rows) {
 
 }  // namespace
 
-std::vector<std::size_t> common_solved_episodes(std::span<const EvaluationResult* const> results) {
+std::vector<std::size_t> common_solved_episodes(std::span<const common::EvaluationResult* const> results) {
   std::vector<std::size_t> common;
   if (results.empty()) return common;
-  const EvaluationResult& first = *results.front();
-  for (const EvaluationResult* r : results) {
+  const common::EvaluationResult& first = *results.front();
+  for (const common::EvaluationResult* r : results) {
     MACT_CHECK(r->seeds == first.seeds && r->episodes.size() == first.seeds.size())
         << "results must share one seed list";
   }
   for (std::size_t e = 0; e < first.seeds.size(); ++e) {
     bool all = true;
-    for (const EvaluationResult* r : results) all = all && r->episodes[e].success;
+    for (const common::EvaluationResult* r : results) all = all && r->episodes[e].success;
     if (all) common.push_back(e);
   }
   return common;
@@ -100,7 +100,7 @@ std::vector<std::size_t> common_solved_episodes(std::span<const EvaluationResult
 std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluations) {
   std::vector<ReportRow> rows;
   for (const ScenarioEvaluation& scenario : evaluations) {
-    std::vector<const EvaluationResult*> results;
+    std::vector<const common::EvaluationResult*> results;
     for (const PolicyEvaluation& p : scenario.policies) results.push_back(&p.result);
     const std::vector<std::size_t> common = common_solved_episodes(results);
     for (const PolicyEvaluation& p : scenario.policies) {
@@ -108,7 +108,7 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
       row.scenario = scenario.scenario;
       row.policy = p.policy;
       row.num_agents = scenario.num_agents;
-      const EvaluationSummary all = summarize(p.result.episodes);
+      const common::EvaluationSummary all = common::summarize(p.result.episodes);
       row.episodes = all.episodes;
       row.success_rate = all.success_rate;
       row.danger_rate = all.danger_rate;
@@ -128,7 +128,7 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
         std::vector<common::EpisodeMetrics> solved;
         solved.reserve(common.size());
         for (std::size_t e : common) solved.push_back(p.result.episodes[e]);
-        const EvaluationSummary s = summarize(solved);
+        const common::EvaluationSummary s = common::summarize(solved);
         row.extra_distance = s.extra_distance;
         row.extra_steps = s.extra_steps;
         row.path_length = s.path_length;
@@ -173,7 +173,7 @@ std::string format_markdown(std::span<const ReportRow> rows) {
   out << "| scenario | policy | N | episodes | success | danger-state rate | collisions / episode | "
          "common episodes | extra distance (m) | extra steps | path length (m) | time to goal, last "
          "agent (s) | danger with agents / obstacles / walls | not arrived / episode (within "
-      << fixed(kNearMissDistance * 100.0, 0) << " cm) | policy file (sha256) |\n";
+      << fixed(common::kNearMissDistance * 100.0, 0) << " cm) | policy file (sha256) |\n";
   out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const ReportRow& r : rows) {
     out << "| " << r.scenario << " | " << r.policy << " | " << r.num_agents << " | " << r.episodes
@@ -264,7 +264,7 @@ std::string format_method_markdown(std::span<const MethodRow> rows) {
   std::ostringstream out;
   out << "| agents | method | seeds | success | danger-state rate | danger with agents / obstacles | "
          "collisions / episode | not arrived / episode (within "
-      << fixed(kNearMissDistance * 100.0, 0)
+      << fixed(common::kNearMissDistance * 100.0, 0)
       << " cm) | extra distance (m) | extra steps | common episodes | policy files (sha256) |\n";
   out << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const MethodRow& m : rows) {
@@ -356,14 +356,14 @@ std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations)
             << json_number(m.mean_extra_distance) << ',' << json_number(m.mean_extra_steps) << ','
             << json_number(m.mean_return) << ',' << json_number(m.last_arrival_time) << ','
             << json_number(m.danger_rate_agents) << ',' << json_number(m.danger_rate_obstacles) << ','
-            << json_number(m.danger_rate_walls) << ',' << near_misses(m) << '\n';
+            << json_number(m.danger_rate_walls) << ',' << common::near_misses(m) << '\n';
       }
     }
   }
   return out.str();
 }
 
-std::string format_trajectory_csv(const Trajectory& trajectory) {
+std::string format_trajectory_csv(const common::Trajectory& trajectory) {
   std::ostringstream out;
   out << "step";
   for (int i = 0; i < trajectory.num_agents; ++i) out << ",x" << i << ",y" << i;

@@ -10,14 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/sim/types.h"
 
 namespace mact::actor {
 
 struct PolicyEvaluation {
   std::string policy;
-  EvaluationResult result;
+  common::EvaluationResult result;
   double wall_seconds = 0.0;
   /// The file a learned policy was loaded from and the SHA-256 of its bytes
   /// (64 hex digits, as `sha256sum` prints it); both empty for a controller
@@ -35,7 +35,7 @@ struct ScenarioEvaluation {
 
 /// Indices of the episodes that every result solved (success). All results
 /// must hold the same seeds in the same order (checked). Empty input: none.
-std::vector<std::size_t> common_solved_episodes(std::span<const EvaluationResult* const> results);
+std::vector<std::size_t> common_solved_episodes(std::span<const common::EvaluationResult* const> results);
 
 struct ReportRow {
   std::string scenario;
@@ -132,7 +132,7 @@ std::vector<MethodRow> build_method_table(std::span<const ReportRow> rows);
 std::string format_method_markdown(std::span<const MethodRow> rows);
 
 /// Trajectory CSV: header `step,x0,y0,x1,y1,...`, one row per step.
-std::string format_trajectory_csv(const Trajectory& trajectory);
+std::string format_trajectory_csv(const common::Trajectory& trajectory);
 
 /// What a trajectory figure shows: one panel per policy.
 struct TrajectoryPlot {

@@ -16,8 +16,10 @@ add_subdirectory(baselines)
 add_subdirectory(policy)
 add_subdirectory(process)
 add_subdirectory(replay)
+add_subdirectory(rollout)
+add_subdirectory(energy)
 
 add_library(mact_common INTERFACE)
 add_library(mact::common ALIAS mact_common)
 target_link_libraries(mact_common INTERFACE mact::util mact::sim mact::nn mact::dds mact::baselines
-  mact::policy_factory mact::process mact::replay)
+  mact::policy_factory mact::process mact::replay mact::rollout mact::energy)

@@ -38,7 +38,7 @@ sed "s/^  num_agents: [0-9]*/  num_agents: $n/" deploy/configs/scenario_10.yaml 
 emulator_config="$out/lab_emulator.yaml"
 sed -e "s|^scenario: .*|scenario: $scenario|" -e "s/^start_jitter: false/start_jitter: true/" \
   deploy/configs/lab_emulator.yaml > "$emulator_config"
-seed_base=0xE7A1000000000000  # actor/evaluation.h kEvaluationSeedBase
+seed_base=0xE7A1000000000000  # common/rollout/evaluation.h kEvaluationSeedBase
 
 csv="$out/lab_$n.csv"
 echo "policy,episode,seed,success,arrived,robots,danger_steps,steps_before_arrival,collisions,seconds" > "$csv"

@@ -13,7 +13,7 @@
 #include "common/sim/arena.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
-#include "discriminator/discriminator_core.h"
+#include "common/energy/discriminator_core.h"
 #include "idl/betaPubSubTypes.h"
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
@@ -57,7 +57,7 @@ DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
     mixup.read("adapt_beta", config.adapt_beta);
     mixup.read("enabled", mixup_enabled);
   }
-  read_discriminator_sections(reader, config.energy, config.solver);
+  common::read_discriminator_sections(reader, config.energy, config.solver);
   config.service = common::dds::read_service_config(reader);
   common::dds::mark_trainer_keys(reader);
   reader.finish();
@@ -88,7 +88,7 @@ void DiscriminatorService::run() {
   common::ContinuousTransitionBuffer buffer(buffer_config);
   common::Rng init_rng(common::derive_seed(config_.seed, 3));
   common::Rng rng(common::derive_seed(config_.seed, 5));
-  DiscriminatorCore core(config_.energy, config_.solver, probe.obs_dim(), kAct, config_.pairs_per_step, init_rng);
+  common::DiscriminatorCore core(config_.energy, config_.solver, probe.obs_dim(), kAct, config_.pairs_per_step, init_rng);
 
   dds::Participant participant(sc.domain);
   dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(

@@ -13,15 +13,15 @@
 
 #include "common/dds/service_config.h"
 #include "common/sim/scenario_config.h"
-#include "discriminator/beta_solver.h"
-#include "discriminator/energy_model.h"
+#include "common/energy/beta_solver.h"
+#include "common/energy/energy_model.h"
 
 namespace mact::discriminator {
 
 struct DiscriminatorServiceConfig {
   common::ScenarioConfig scenario;   ///< for the observation size
-  EnergyModelConfig energy;
-  BetaSolverConfig solver;           ///< initial_beta from mixup.initial_beta
+  common::EnergyModelConfig energy;
+  common::BetaSolverConfig solver;           ///< initial_beta from mixup.initial_beta
   bool adapt_beta = true;            ///< false (or plain SAC): publish the initial beta only
   std::int64_t buffer_capacity = 1'000'000;
   std::int64_t learning_starts = 5000;  ///< transitions before the first step

@@ -10,7 +10,8 @@ add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim PRIVATE mact_warnings)
 
-# In-process trainer: simulator + learner + discriminator in one process.
+# In-process trainer: the rollout, the learner step and the discriminator step
+# (common/rollout, learner/, common/energy) wired in one process.
 add_library(mact_local_trainer
   local_trainer.cpp
   training_run.cpp
@@ -23,7 +24,7 @@ add_library(mact_local_trainer
   training_stages.cpp
 )
 add_library(mact::local_trainer ALIAS mact_local_trainer)
-target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::discriminator mact::actor mact::dds_messages
+target_link_libraries(mact_local_trainer PUBLIC mact::learner mact::energy mact::rollout mact::dds_messages
   mact::sim mact::nn mact::util spdlog::spdlog PRIVATE mact_warnings)
 
 add_executable(mact_train train_main.cpp)

@@ -10,7 +10,7 @@
 #include <map>
 #include <memory>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
 #include "common/dds/participant.h"

@@ -14,7 +14,7 @@
 
 namespace mact::learner {
 
-CurvePoint curve_point(const actor::EvaluationSummary& summary, std::int64_t env_steps,
+CurvePoint curve_point(const common::EvaluationSummary& summary, std::int64_t env_steps,
                        double wall_seconds, std::int64_t updates) {
   CurvePoint p;
   p.env_steps = env_steps;

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 
 namespace mact::learner {
 
@@ -31,7 +31,7 @@ struct CurvePoint {
 };
 
 /// The evaluation fields of a curve point from an evaluation summary.
-CurvePoint curve_point(const actor::EvaluationSummary& summary, std::int64_t env_steps,
+CurvePoint curve_point(const common::EvaluationSummary& summary, std::int64_t env_steps,
                        double wall_seconds, std::int64_t updates);
 
 /// Counts training episodes between two curve points.

@@ -8,8 +8,8 @@
 #include <memory>
 #include <random>
 
-#include "actor/evaluation.h"
-#include "actor/rollout.h"
+#include "common/rollout/evaluation.h"
+#include "common/rollout/rollout.h"
 #include "common/check.h"
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena_batch.h"
@@ -19,7 +19,7 @@
 #include "common/replay/continuous_buffer.h"
 #include "learner/learner_core.h"
 #include "learner/training_run.h"
-#include "discriminator/discriminator_core.h"
+#include "common/energy/discriminator_core.h"
 
 namespace mact::learner {
 
@@ -115,7 +115,7 @@ TrainerConfig read_trainer_config(const YAML::Node& root, const std::string& pat
   mixup.read("max_slot_jump", config.mixup.max_slot_jump);
   mixup.finish();
 
-  discriminator::read_discriminator_sections(reader, config.energy, config.beta_solver);
+  common::read_discriminator_sections(reader, config.energy, config.beta_solver);
 
   config.service = common::dds::read_service_config(reader);
   reader.finish();
@@ -143,15 +143,15 @@ struct LocalTrainer::Impl {
   }
 
   // mixup.initial_beta is the one source of the starting beta.
-  static discriminator::BetaSolverConfig solver_config(const TrainerConfig& c) {
-    discriminator::BetaSolverConfig solver = c.beta_solver;
+  static common::BetaSolverConfig solver_config(const TrainerConfig& c) {
+    common::BetaSolverConfig solver = c.beta_solver;
     solver.initial_beta = std::max(c.mixup.initial_beta, solver.beta_min);
     return solver;
   }
   // One-step chunks: every step reaches the buffer before the next update, as
   // in a single loop.
-  static actor::RolloutConfig rollout_config(const TrainerConfig& c) {
-    actor::RolloutConfig r;
+  static common::RolloutConfig rollout_config(const TrainerConfig& c) {
+    common::RolloutConfig r;
     r.num_arenas = c.num_arenas;
     r.chunk_length = 1;
     r.seed = c.seed;
@@ -167,11 +167,11 @@ struct LocalTrainer::Impl {
   }
 
   TrainerConfig config;
-  actor::Rollout rollout;
+  common::Rollout rollout;
   int obs_dim;
   LearnerCore learner;
   common::Rng energy_rng;
-  discriminator::DiscriminatorCore discriminator;
+  common::DiscriminatorCore discriminator;
   common::Rng rng;
   std::int64_t updates = 0;
 };
@@ -185,11 +185,11 @@ LocalTrainer::~LocalTrainer() = default;
 
 const Sac& LocalTrainer::sac() const { return impl_->learner.sac(); }
 const LearnerCounters& LocalTrainer::learner_counters() const { return impl_->learner.counters(); }
-const discriminator::DiscriminatorCore& LocalTrainer::discriminator() const { return impl_->discriminator; }
+const common::DiscriminatorCore& LocalTrainer::discriminator() const { return impl_->discriminator; }
 
 void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   Impl& m = *impl_;
-  actor::Rollout& rollout = m.rollout;
+  common::Rollout& rollout = m.rollout;
   LearnerCore& learner = m.learner;
   const int num_arenas = rollout.num_arenas();
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, num_arenas,
@@ -229,7 +229,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     }
     rollout.step(learner.policy_version());
     for (const common::TransitionChunk& chunk : rollout.ready_chunks()) learner.ingest(chunk);
-    for (const actor::EpisodeResult& episode : rollout.finished_episodes()) {
+    for (const common::EpisodeResult& episode : rollout.finished_episodes()) {
       run.add_training_episode(episode.metrics.success);
     }
     rollout.clear_ready();

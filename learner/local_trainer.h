@@ -1,7 +1,7 @@
 #pragma once
 /// The in-process trainer: the three parts the service's processes run -
-/// actor::Rollout (arenas, exploration, chunks), LearnerCore (buffer, SAC,
-/// mixup) and discriminator::DiscriminatorCore (energy model, beta solver) -
+/// common::Rollout (arenas, exploration, chunks), LearnerCore (buffer, SAC,
+/// mixup) and common::DiscriminatorCore (energy model, beta solver) -
 /// wired in one process, one thread, with one-step chunks handed straight to
 /// the learner.
 
@@ -15,9 +15,9 @@
 
 #include "common/dds/service_config.h"
 #include "common/sim/scenario_config.h"
-#include "discriminator/beta_solver.h"
-#include "discriminator/discriminator_core.h"
-#include "discriminator/energy_model.h"
+#include "common/energy/beta_solver.h"
+#include "common/energy/discriminator_core.h"
+#include "common/energy/energy_model.h"
 #include "learner/learner_core.h"
 #include "learner/learning_curve.h"
 #include "common/replay/mixup.h"
@@ -40,7 +40,7 @@ struct TrainerConfig {
   /// terminal, SAC's deterministic policy learns to park 7-8 cm short.
   common::ArrivalMode train_arrival_mode = common::ArrivalMode::kContinue;
   /// Run seed: network init, exploration, training episodes. Evaluation seeds
-  /// are a fixed list independent of it (actor/evaluation.h).
+  /// are a fixed list independent of it (common/rollout/evaluation.h).
   std::uint64_t seed = 1;
   /// Budget of env steps (one step of one arena = num_agents transitions), > 0.
   std::int64_t env_steps = 300'000;
@@ -75,8 +75,8 @@ struct TrainerConfig {
 
   SacConfig sac;
   common::MixupConfig mixup;
-  discriminator::EnergyModelConfig energy;
-  discriminator::BetaSolverConfig beta_solver;
+  common::EnergyModelConfig energy;
+  common::BetaSolverConfig beta_solver;
   /// The distributed service's settings (mact_actor, mact_learner,
   /// mact_discriminator); the in-process trainer ignores them.
   common::dds::ServiceConfig service;
@@ -116,7 +116,7 @@ class LocalTrainer {
   /// The learner's counters (mixup rows and those the guard left unmixed).
   const LearnerCounters& learner_counters() const;
   /// The energy model and beta solver (beta, last energy, effective M, steps).
-  const discriminator::DiscriminatorCore& discriminator() const;
+  const common::DiscriminatorCore& discriminator() const;
 
  private:
   struct Impl;

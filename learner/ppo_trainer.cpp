@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/check.h"
 #include "common/policy/learned_policy.h"
 #include "common/sim/arena_batch.h"

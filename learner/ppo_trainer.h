@@ -2,7 +2,7 @@
 /// The in-process PPO trainer: simulator (several arenas) + on-policy PPO
 /// (learner/ppo.h) in one process, one thread. Mirrors learner/local_trainer:
 /// same training arenas and arrival mode, same evaluation protocol
-/// (actor/evaluation.h, deterministic tanh(mean) on the fixed evaluation
+/// (common/rollout/evaluation.h, deterministic tanh(mean) on the fixed evaluation
 /// seeds), same curve.csv columns, progress lines, policy.bin format.
 ///
 /// One rollout = n_steps steps of every arena (n_steps x num_arenas env steps,

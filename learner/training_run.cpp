@@ -6,7 +6,7 @@
 
 #include <spdlog/spdlog.h>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/check.h"
 #include "common/util/rng.h"
 
@@ -24,7 +24,7 @@ TrainingRun::TrainingRun(const std::string& output_dir, int eval_episodes, std::
                          int num_arenas, double progress_seconds, bool append_curve)
     : curve_(made(output_dir) + "/curve.csv", append_curve),
       start_(Clock::now()),
-      eval_seeds_(actor::evaluation_seeds(eval_episodes)),
+      eval_seeds_(common::evaluation_seeds(eval_episodes)),
       seed_(seed),
       episodes_started_(static_cast<std::size_t>(num_arenas), 1),
       progress_seconds_(progress_seconds) {
@@ -49,8 +49,8 @@ CurvePoint TrainingRun::evaluate(const common::ScenarioConfig& scenario, common:
   const double t_eval = seconds();
   // Batched across arenas as the curves in docs/RESULTS.md were measured;
   // mact_evaluate batches per arena (parallel-independent metrics).
-  const actor::EvaluationResult eval = actor::evaluate(scenario, policy, eval_seeds_, 16, {},
-                                                       actor::EvaluationBatching::kAcrossArenas);
+  const common::EvaluationResult eval = common::evaluate(scenario, policy, eval_seeds_, 16, {},
+                                                       common::EvaluationBatching::kAcrossArenas);
   CurvePoint p = curve_point(eval.summary, env_steps, seconds(), updates);
   last_eval_seconds_ = p.wall_seconds - t_eval;
   episodes_.flush_into(p);

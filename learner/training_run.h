@@ -31,7 +31,7 @@ class TrainingRun {
   /// Wall seconds since construction, plus the resumed curve's last wall_seconds.
   double seconds() const;
 
-  /// Runs the evaluation protocol (actor::evaluate, stop mode, deterministic
+  /// Runs the evaluation protocol (common::evaluate, stop mode, deterministic
   /// `policy`) and returns its curve point, with the training episodes counted
   /// since the previous point. The caller adds its own fields, then record()s it.
   CurvePoint evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,

@@ -4,7 +4,7 @@
 # circle crossing). Evaluate with
 #   mact_evaluate --scenario deploy/configs/heldout_layouts.yaml ...
 # What is held out: every arena itself. mact_evaluate draws each episode's
-# cylinders, starts and goals from the evaluation seeds (actor/evaluation.h,
+# cylinders, starts and goals from the evaluation seeds (common/rollout/evaluation.h,
 # kEvaluationSeedBase), which no training run uses, so no evaluated arena is
 # one a training episode saw (training on experiments/scenario_10_random.yaml
 # draws from the same kind of ranges, with other seeds). The paper's fixed

@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
   bool stop_on_link_loss = false;
   app.add_option("-c,--config", config_path, "lab emulator YAML")->capture_default_str();
   app.add_option("--robots", robots, "override: robots N (e.g. 5 or 8; the scenario's N by default)");
-  // Unsigned: evaluation seeds (actor/evaluation.h) are above INT64_MAX.
+  // Unsigned: evaluation seeds (common/rollout/evaluation.h) are above INT64_MAX.
   CLI::Option* seed_option =
       app.add_option("--seed", seed, "override: seed of the starts, goals and mocap noise (any uint64)");
   app.add_option("--domain", domain, "override: DDS domain id");

@@ -1,4 +1,4 @@
-# tests for actor/
-mact_add_test(NAME actor_rollout_test SOURCES rollout_test.cpp LIBS mact::actor LABEL unit TIMEOUT 120)
-mact_add_test(NAME actor_evaluation_test SOURCES evaluation_test.cpp LIBS mact::actor LABEL unit
-  TIMEOUT 60)
+# tests for actor/: mact_evaluate's report (the rollout and the evaluation
+# protocol are tested in tests/common/rollout)
+mact_add_test(NAME actor_evaluation_report_test SOURCES evaluation_report_test.cpp
+  LIBS mact::actor mact::baselines LABEL unit TIMEOUT 60)

@@ -47,7 +47,7 @@ class MactTrainerTest : public ::testing::Test {
     LocalTrainer trainer(c);
     Outcome out;
     trainer.run([&](const CurvePoint& p) { out.curve.push_back(p); });
-    const discriminator::DiscriminatorCore& d = trainer.discriminator();
+    const common::DiscriminatorCore& d = trainer.discriminator();
     out.discriminator_steps = d.steps();
     out.beta = d.beta();
     out.energy = d.last_energy();

@@ -4,7 +4,7 @@
 // policy.bin it wrote (the file mact_evaluate and the gateway load).
 #include <gtest/gtest.h>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/util/config_error.h"
 #include "common/nn/gaussian_policy.h"
 #include "common/policy/learned_policy.h"
@@ -44,8 +44,8 @@ TEST(PpoLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
   const common::GaussianPolicy saved =
       common::GaussianPolicy::load(config.output_dir + "/policy.bin", hash);
   common::GaussianMeanPolicy policy(saved, "ppo");
-  const auto seeds = actor::evaluation_seeds(50);
-  const actor::EvaluationResult eval = actor::evaluate(config.scenario, policy, seeds);
+  const auto seeds = common::evaluation_seeds(50);
+  const common::EvaluationResult eval = common::evaluate(config.scenario, policy, seeds);
   std::printf("ppo 2 agents, %lld env steps: success %.3f, danger %.4f, extra steps %.1f\n",
               static_cast<long long>(config.env_steps), eval.summary.success_rate,
               eval.summary.danger_rate, eval.summary.extra_steps);

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 #include "common/util/config_error.h"
 #include "common/policy/learned_policy.h"
 #include "learner/local_trainer.h"
@@ -45,8 +45,8 @@ TEST(SacLearnsTest, TwoAgentsNoObstaclesReachNinetyPercentSuccess) {
 
   // Re-evaluate the final policy on more seeds than the curve used.
   common::GaussianMeanPolicy policy(trainer.sac().policy(), "sac");
-  const auto seeds = actor::evaluation_seeds(50);
-  const actor::EvaluationResult eval = actor::evaluate(config.scenario, policy, seeds);
+  const auto seeds = common::evaluation_seeds(50);
+  const common::EvaluationResult eval = common::evaluate(config.scenario, policy, seeds);
   EXPECT_GE(eval.summary.success_rate, 0.9) << "arrived share " << eval.summary.arrived_share
                                             << ", danger rate " << eval.summary.danger_rate;
   EXPECT_LT(eval.summary.danger_rate, 0.05);

@@ -5,5 +5,3 @@ mact_add_test(NAME baselines_orca_test SOURCES orca_test.cpp
   LIBS mact::baselines LABEL unit TIMEOUT 120)
 mact_add_test(NAME baselines_apf_test SOURCES apf_test.cpp
   LIBS mact::baselines LABEL unit TIMEOUT 120)
-mact_add_test(NAME baselines_evaluation_report_test SOURCES evaluation_report_test.cpp
-  LIBS mact::actor mact::baselines LABEL unit TIMEOUT 60)

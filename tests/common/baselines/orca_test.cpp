@@ -198,7 +198,7 @@ TEST(OrcaTest, TwoAgentsHeadOnSwapWithoutDanger) {
               outcome.min_agent_distance, m.mean_extra_distance);
 }
 
-// Evaluation seed #21 of the 5-agent scenario (mact::actor::evaluation_seeds,
+// Evaluation seed #21 of the 5-agent scenario (mact::common::evaluation_seeds,
 // base 0xE7A1'0000'0000'0000): two agents whose lines to the goal pass almost
 // through the central cylinder detour it on the same (east) side from opposite
 // ends, under the far-side rule, and block each other there until the step

@@ -29,7 +29,7 @@
 #include "common/sim/scenario_config.h"
 #include "common/util/rng.h"
 
-namespace mact::actor {
+namespace mact::common {
 
 /// Definition of a Rollout; validate() throws common::ConfigError naming the field.
 struct RolloutConfig {
@@ -115,4 +115,4 @@ class Rollout {
   std::int64_t transitions_ = 0;
 };
 
-}  // namespace mact::actor
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "actor/rollout.h"
+#include "common/rollout/rollout.h"
 
 #include <algorithm>
 #include <random>
@@ -6,7 +6,7 @@
 #include "common/check.h"
 #include "common/util/config_error.h"
 
-namespace mact::actor {
+namespace mact::common {
 
 void RolloutConfig::validate() const {
   const std::string c = "rollout";
@@ -142,4 +142,4 @@ void Rollout::clear_ready() {
   finished_.clear();
 }
 
-}  // namespace mact::actor
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "common/sim/observation.h"
 #include "common/util/rng.h"
 
-namespace mact::actor {
+namespace mact::common {
 namespace {
 
 // Every number of two episodes, compared bit for bit.
@@ -62,4 +62,4 @@ TEST(EvaluationTest, PerArenaBatchingIsIndependentOfParallel) {
 }
 
 }  // namespace
-}  // namespace mact::actor
+}  // namespace mact::common

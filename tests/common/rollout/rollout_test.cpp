@@ -1,4 +1,4 @@
-#include "actor/rollout.h"
+#include "common/rollout/rollout.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include "common/sim/scenario_config.h"
 #include "common/util/config_error.h"
 
-namespace mact::actor {
+namespace mact::common {
 namespace {
 
 common::ScenarioConfig small_scenario() {
@@ -119,4 +119,4 @@ TEST(RolloutTest, ConfigIsValidated) {
 }
 
 }  // namespace
-}  // namespace mact::actor
+}  // namespace mact::common

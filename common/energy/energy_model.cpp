@@ -1,4 +1,4 @@
-#include "discriminator/energy_model.h"
+#include "common/energy/energy_model.h"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 #include "common/util/config_error.h"
 #include "common/replay/mixup.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 void EnergyModelConfig::validate() const {
   const std::string context = "energy_model";
@@ -159,4 +159,4 @@ float EnergyModel::estimate_energy(const common::TransitionBatch& t, const commo
   return mean_energy(t, t1, eps_);
 }
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

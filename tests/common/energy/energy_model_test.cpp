@@ -1,4 +1,4 @@
-#include "discriminator/energy_model.h"
+#include "common/energy/energy_model.h"
 
 #include <cmath>
 
@@ -6,7 +6,7 @@
 
 #include "common/util/config_error.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 namespace {
 
 constexpr int kObsDim = 3;
@@ -207,4 +207,4 @@ TEST(EnergyModel, ConfigIsValidated) {
 }
 
 }  // namespace
-}  // namespace mact::discriminator
+}  // namespace mact::common

@@ -1,8 +1,8 @@
-#include "discriminator/discriminator_core.h"
+#include "common/energy/discriminator_core.h"
 
 #include "common/check.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 void read_discriminator_sections(common::FieldReader& root, EnergyModelConfig& energy, BetaSolverConfig& solver) {
   common::FieldReader e = root.child("energy_model");
@@ -39,4 +39,4 @@ float DiscriminatorCore::step(const common::ContinuousTransitionBuffer& buffer, 
   return solver_.update(last_energy_, last_reference_energy_);
 }
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

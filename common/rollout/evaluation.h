@@ -14,7 +14,7 @@
 #include "common/sim/metrics.h"
 #include "common/sim/scenario_config.h"
 
-namespace mact::actor {
+namespace mact::common {
 
 /// Base of the evaluation seed list; training seeds are derived from the run
 /// seed with common::derive_seed and never take these values in practice.
@@ -99,4 +99,4 @@ Trajectory record_trajectory(const common::ScenarioConfig& scenario, common::Pol
 /// Summary of a list of episodes.
 EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes);
 
-}  // namespace mact::actor
+}  // namespace mact::common

@@ -43,9 +43,9 @@
 #include <cstdint>
 
 #include "common/util/rng.h"
-#include "discriminator/energy_model.h"
+#include "common/energy/energy_model.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 /// Definition of a BetaSolver; validate() throws common::ConfigError naming
 /// the field.
@@ -112,4 +112,4 @@ class BetaSolver {
 float estimate_energy(EnergyModel& model, const common::TransitionBatch& t, const common::TransitionBatch& t1,
                       float beta, common::Rng& rng);
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

@@ -12,10 +12,10 @@
 #include "common/replay/transition_batch.h"
 #include "common/util/rng.h"
 #include "common/util/yaml_fields.h"
-#include "discriminator/beta_solver.h"
-#include "discriminator/energy_model.h"
+#include "common/energy/beta_solver.h"
+#include "common/energy/energy_model.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 /// Reads the `energy_model` and `beta_solver` sections of a training config
 /// (strictly: unknown keys throw ConfigError naming them) into the two defs.
@@ -57,4 +57,4 @@ class DiscriminatorCore {
   std::int64_t steps_ = 0;
 };
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "discriminator/beta_solver.h"
+#include "common/energy/beta_solver.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include "common/check.h"
 #include "common/util/config_error.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 void BetaSolverConfig::validate() const {
   const std::string context = "beta_solver";
@@ -71,4 +71,4 @@ float estimate_energy(EnergyModel& model, const common::TransitionBatch& t, cons
   return model.estimate_energy(t, t1, beta, rng);
 }
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

@@ -17,6 +17,9 @@
 namespace mact::actor {
 namespace {
 
+using common::EvaluationResult;
+using common::evaluation_seeds;
+
 // One agent per episode: solved episodes get the given path and time.
 common::EpisodeMetrics episode(bool success, double path, double extra, int extra_steps, double time,
                                double danger = 0.0, int collisions = 0) {

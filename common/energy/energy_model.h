@@ -33,7 +33,7 @@
 #include "common/util/rng.h"
 #include "common/replay/transition_batch.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 
 using common::RowMatrix;
 using common::TransitionBatch;
@@ -145,4 +145,4 @@ class EnergyModel {
   common::TransitionBatch train_batch_;
 };
 
-}  // namespace mact::discriminator
+}  // namespace mact::common

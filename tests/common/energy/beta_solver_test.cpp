@@ -1,4 +1,4 @@
-#include "discriminator/beta_solver.h"
+#include "common/energy/beta_solver.h"
 
 #include <cmath>
 #include <functional>
@@ -9,7 +9,7 @@
 
 #include "common/util/config_error.h"
 
-namespace mact::discriminator {
+namespace mact::common {
 namespace {
 
 float solve(BetaSolver& solver, const std::function<float(float)>& energy_of_beta, int updates) {
@@ -283,4 +283,4 @@ TEST(BetaSolver, ConfigIsValidated) {
 }
 
 }  // namespace
-}  // namespace mact::discriminator
+}  // namespace mact::common

@@ -1,4 +1,4 @@
-#include "actor/evaluation.h"
+#include "common/rollout/evaluation.h"
 
 #include <algorithm>
 #include <memory>
@@ -7,7 +7,7 @@
 #include "common/sim/arena.h"
 #include "common/util/rng.h"
 
-namespace mact::actor {
+namespace mact::common {
 
 namespace {
 
@@ -191,4 +191,4 @@ Trajectory record_trajectory(const common::ScenarioConfig& scenario, common::Pol
   return trajectory;
 }
 
-}  // namespace mact::actor
+}  // namespace mact::common

@@ -1,0 +1,38 @@
+#!/bin/sh
+# check_layering.sh ROOT: the processes' folders (actor, learner,
+# discriminator, gateway) use common/, never each other, and common/ uses none
+# of them (issue 11: dependencies run one way). Checks #include lines in
+# *.h / *.cpp and the mact:: libraries each folder's CMakeLists.txt files link.
+# Prints every violation and exits 1 if there is one, 0 otherwise.
+set -u
+root=${1:?usage: check_layering.sh ROOT}
+parts="actor learner discriminator gateway"
+# the libraries each part defines (what another part must not link)
+libs_actor="mact::actor mact::actor_service"
+libs_learner="mact::learner mact::local_trainer mact::ppo mact::learner_service"
+libs_discriminator="mact::discriminator_service"
+libs_gateway="mact::gateway mact::gateway_service"
+status=0
+for from in $parts common; do
+  [ -d "$root/$from" ] || { echo "check_layering: $root/$from: no such folder" >&2; exit 2; }
+  for to in $parts; do
+    [ "$from" = "$to" ] && continue
+    hits=$(grep -rn --include='*.h' --include='*.cpp' "^[[:space:]]*#[[:space:]]*include[[:space:]]*\"$to/" "$root/$from" || true)
+    if [ -n "$hits" ]; then
+      echo "$from/ includes $to/ (use common/ for what both need):"
+      echo "$hits" | sed 's/^/  /'
+      status=1
+    fi
+    eval "to_libs=\$libs_$to"
+    for lib in $to_libs; do
+      hits=$(grep -rn --include='CMakeLists.txt' -E "(^|[[:space:]])$lib([[:space:]]|\)|$)" "$root/$from" || true)
+      if [ -n "$hits" ]; then
+        echo "$from/ links $lib (a library of $to/):"
+        echo "$hits" | sed 's/^/  /'
+        status=1
+      fi
+    done
+  done
+done
+[ $status -eq 0 ] && echo "check_layering: actor, learner, discriminator and gateway use common/ only"
+exit $status
