@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <cmath>
@@ -24,6 +25,7 @@
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
 #include "learner/learner_core.h"
+#include "learner/env_step_counter.h"
 #include "learner/rate_limiter.h"
 #include "learner/training_run.h"
 
@@ -123,9 +125,12 @@ void LearnerService::run() {
 
   LearnerCore core(config_.learner_core_config(), probe.obs_spec(), obs_dim, kAct, common::derive_seed(config_.seed, 2));
   common::Rng rng(common::derive_seed(config_.seed, 4));
+  // The limiter counts env steps (steps of one arena, EnvStepCounter), as the
+  // in-process trainer does: updates_per_env_step updates per arena step
+  // whatever number of its robots are still active.
   RateLimiterConfig limiter_config;
-  limiter_config.samples_per_insert = config_.updates_per_env_step / agents;
-  limiter_config.min_size_to_sample = config_.learning_starts;
+  limiter_config.samples_per_insert = config_.updates_per_env_step;
+  limiter_config.min_size_to_sample = std::max<std::int64_t>(1, (config_.learning_starts + agents - 1) / agents);
   limiter_config.error_buffer = sc.rate_error_buffer;
   RateLimiter limiter(limiter_config);
 
@@ -139,7 +144,9 @@ void LearnerService::run() {
     // Versions above any published after that checkpoint (at most one per
     // policy_every updates until the next checkpoint).
     state.policy_version += static_cast<std::uint64_t>(sc.checkpoint_every / sc.policy_every) + 2;
-    limiter.restore(state.inserts, state.samples);
+    // The limiter counts env steps; `inserts` stays the transitions count
+    // (what a checkpoint of any earlier build holds there too).
+    limiter.restore(state.env_steps, state.samples);
     if (state.beta > 0.0f) core.set_beta(state.beta);
     spdlog::info("learner: resumed from {} (incarnation {}, {} updates, {} env steps, buffer {}), next version {}",
                  ckpt, state.incarnation, core.updates(), state.env_steps, core.buffer().size(),
@@ -148,6 +155,8 @@ void LearnerService::run() {
     core.sac().load_checkpoint(config_.init_checkpoint);
     spdlog::info("learner: starting from {} ({} earlier updates)", config_.init_checkpoint, core.updates());
   }
+  std::int64_t transitions_inserted = state.inserts;  // what the buffers took (stats, checkpoint)
+  EnvStepCounter env_step_counter;
   core.set_policy_version(state.policy_version);
 
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, 1, config_.progress_seconds, resume);
@@ -190,7 +199,7 @@ void LearnerService::run() {
   };
   auto checkpoint = [&] {
     state.policy_version = core.policy_version();
-    state.inserts = limiter.inserts();
+    state.inserts = transitions_inserted;
     state.samples = limiter.samples();
     state.beta = core.beta();
     ++state.checkpoints;
@@ -229,7 +238,10 @@ void LearnerService::run() {
     stats_msg.beta_age_seconds(have_beta ? static_cast<float>(std::chrono::duration<double>(now - last_beta_change).count()) : -1.0f);
     stats_msg.mean_q(core.last_stats().mean_q);
     stats_msg.entropy(core.last_stats().entropy);
-    stats_msg.updates_per_transition(static_cast<float>(limiter.ratio()));
+    stats_msg.updates_per_transition(
+        transitions_inserted > 0 ? static_cast<float>(static_cast<double>(limiter.samples()) /
+                                                      static_cast<double>(transitions_inserted))
+                                 : 0.0f);
     stats_msg.updates_waiting(updates_waiting);
     stats_msg.inserts_waiting(inserts_waiting);
     stats_msg.chunks_received(l.chunks_received + counters_.chunks_undecodable);
@@ -250,10 +262,50 @@ void LearnerService::run() {
     last_stats_updates = core.updates();
   };
 
-  spdlog::info("learner: {} on {}-agent arenas, obs dim {}, budget {} env steps, {} updates per transition, domain {}",
+  spdlog::info("learner: {} on {}-agent arenas, obs dim {}, budget {} env steps, {} updates per env step, domain {}",
                to_string(config_.algorithm), agents, obs_dim, config_.env_steps, limiter_config.samples_per_insert,
                sc.domain);
   publish_policy();  // actors explore with it after their warm-up; late joiners get the newest at once
+
+  // Takes up to `max` chunks DDS holds into staging (decoded; undecodable
+  // ones are counted and dropped). Returns how many it took.
+  auto take_chunks = [&](int max) {
+    int taken = 0;
+    while (taken < max && staging.size() < kStagingMax && chunk_reader.take(chunk_msg)) {
+      ++taken;
+      common::TransitionChunk& chunk = staging.emplace_back();
+      const dds::DecodeStatus decoded = dds::from_msg(chunk_msg, chunk);
+      if (decoded != dds::DecodeStatus::kOk) {
+        staging.pop_back();
+        ++counters_.chunks_undecodable;
+        ++dropped[static_cast<std::size_t>(decoded == dds::DecodeStatus::kBadDims ? common::ChunkStatus::kBadDims
+                                                                                   : common::ChunkStatus::kBadSize)];
+      }
+    }
+    return taken;
+  };
+  // Staging's first chunk into the buffer (or its drop counters).
+  auto ingest_front = [&] {
+    const common::TransitionChunk& chunk = staging.front();
+    ++counters_.chunks_received;
+    const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
+    if (core.ingest(chunk) == IngestStatus::kAccepted) {
+      if (core.buffer().counters().new_incarnations > incarnations_before &&
+          restarted_actors[chunk.actor_id] != chunk.incarnation) {
+        restarted_actors[chunk.actor_id] = chunk.incarnation;
+        spdlog::info("learner: actor {} restarted (incarnation {}): its agents start new sequences",
+                     chunk.actor_id, chunk.incarnation);
+      }
+      if (counters_.chunks_accepted == 0) first_accept = Clock::now();
+      last_accept = Clock::now();
+      ++counters_.chunks_accepted;
+      transitions_inserted += chunk.steps();
+      const std::int64_t added = env_step_counter.add(chunk);
+      limiter.inserted(added);
+      state.env_steps += added;
+    }
+    staging.pop_front();
+  };
 
   while (!stop_.load() && state.env_steps < config_.env_steps) {
     while (beta_reader.take(beta_msg)) {
@@ -276,37 +328,8 @@ void LearnerService::run() {
     // buffer, and actors pause while staging is above its high-water mark
     // (mact/learner_stats.inserts_waiting). At kStagingMax the learner stops
     // taking and DDS's own backpressure holds the actors.
-    int taken = 0;
-    while (taken < 256 && staging.size() < kStagingMax && chunk_reader.take(chunk_msg)) {
-      ++taken;
-      common::TransitionChunk& chunk = staging.emplace_back();
-      const dds::DecodeStatus decoded = dds::from_msg(chunk_msg, chunk);
-      if (decoded != dds::DecodeStatus::kOk) {
-        staging.pop_back();
-        ++counters_.chunks_undecodable;
-        ++dropped[static_cast<std::size_t>(decoded == dds::DecodeStatus::kBadDims ? common::ChunkStatus::kBadDims
-                                                                                   : common::ChunkStatus::kBadSize)];
-      }
-    }
-    while (!staging.empty() && limiter.can_insert()) {
-      const common::TransitionChunk& chunk = staging.front();
-      ++counters_.chunks_received;
-      const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
-      if (core.ingest(chunk) == IngestStatus::kAccepted) {
-        if (core.buffer().counters().new_incarnations > incarnations_before &&
-            restarted_actors[chunk.actor_id] != chunk.incarnation) {
-          restarted_actors[chunk.actor_id] = chunk.incarnation;
-          spdlog::info("learner: actor {} restarted (incarnation {}): its agents start new sequences",
-                       chunk.actor_id, chunk.incarnation);
-        }
-        if (counters_.chunks_accepted == 0) first_accept = Clock::now();
-        last_accept = Clock::now();
-        ++counters_.chunks_accepted;
-        limiter.inserted(chunk.steps());
-        state.env_steps = limiter.inserts() / agents;
-      }
-      staging.pop_front();
-    }
+    const int taken = take_chunks(256);
+    while (!staging.empty() && limiter.can_insert()) ingest_front();
     const bool was_waiting = inserts_waiting;
     // Hysteresis: pause above the high-water mark, go on below half of it.
     if (staging.size() > kStagingHighWater) inserts_waiting = true;
@@ -340,6 +363,24 @@ void LearnerService::run() {
                    steps_per_second, updates_per_second, core.buffer().size(), core.last_stats().mean_q,
                    core.sac().alpha(), core.beta(), core.mean_policy_lag(), limiter.ratio(),
                    inserts_waiting ? "  (actors wait)" : "", updates_waiting ? "  (updates wait)" : "");
+    }
+  }
+  if (!stop_.load()) {
+    // The budget is reached at an arena step's first chunk: the chunks of the
+    // other robots for the steps already counted are still on their way.
+    // Take them (nothing an actor sent for counted steps is lost), never a
+    // chunk with new steps; at most 1 s, until 100 ms pass without one.
+    const auto deadline = Clock::now() + std::chrono::seconds(1);
+    auto last_taken = Clock::now();
+    while (Clock::now() < deadline && Clock::now() - last_taken < std::chrono::milliseconds(100)) {
+      if (staging.empty() && take_chunks(1) == 0) {
+        chunk_reader.wait_for_data(std::chrono::milliseconds(5));
+        continue;
+      }
+      if (staging.empty()) continue;
+      if (env_step_counter.would_add(staging.front()) > 0) break;
+      ingest_front();
+      last_taken = Clock::now();
     }
   }
   if (last_eval_env_steps != state.env_steps) evaluate_now();

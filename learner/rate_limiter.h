@@ -1,6 +1,6 @@
 #pragma once
-/// Keeps the learner's updates per received transition inside a band, with
-/// Reverb's SampleToInsertRatio semantics (reverb/rate_limiter.h): with
+/// Keeps the learner's updates per insert (the service inserts env steps:
+/// EnvStepCounter) inside a band, with Reverb's SampleToInsertRatio semantics (reverb/rate_limiter.h): with
 /// spi = samples_per_insert and diff = inserts * spi - samples,
 ///   inserts pass while the buffer is below min_size_to_sample, and while
 ///     diff <= spi * min_size_to_sample + error_buffer;
@@ -17,8 +17,8 @@
 namespace mact::learner {
 
 struct RateLimiterConfig {
-  double samples_per_insert = 0.1;         ///< updates per inserted transition, > 0
-  std::int64_t min_size_to_sample = 5000;  ///< transitions before the first update, >= 1
+  double samples_per_insert = 0.1;         ///< updates per insert, > 0
+  std::int64_t min_size_to_sample = 5000;  ///< inserts before the first update, >= 1
   double error_buffer = 1000.0;            ///< tolerated drift in updates, >= 1
 
   /// Throws common::ConfigError naming the field.
@@ -34,7 +34,7 @@ class RateLimiter {
   bool can_insert() const;
   /// Another update may run now.
   bool can_update() const;
-  void inserted(std::int64_t transitions) { inserts_ += transitions; }
+  void inserted(std::int64_t inserts) { inserts_ += inserts; }
   void updated(std::int64_t updates = 1) { samples_ += updates; }
 
   /// Restores the counters of a resumed learner.

@@ -23,7 +23,7 @@ uint64 beta_version             # newest mact/beta applied (0: none yet, the con
 float32 beta_age_seconds        # since the last mact/beta sample; < 0 when none was ever received
 float32 mean_q
 float32 entropy
-float32 updates_per_transition  # updates / transitions accepted so far (rate limiter's ratio)
+float32 updates_per_transition  # updates / transitions accepted so far (the rate limiter's ratio is per env step)
 bool updates_waiting            # the rate limiter holds updates back (too few new transitions)
 bool inserts_waiting            # the rate limiter holds inserts back (actors throttled)
 uint64 chunks_received

@@ -35,3 +35,6 @@ mact_add_test(NAME learner_mact_trainer_test SOURCES mact_trainer_test.cpp LIBS 
 # (label learning; seconds)
 mact_add_test(NAME learner_training_stages_ppo_run_test SOURCES training_stages_ppo_run_test.cpp
   LIBS mact::ppo LABEL learning TIMEOUT 300)
+# The service learner's env-step count from chunks: arena steps, as the in-process trainer counts (unit)
+mact_add_test(NAME learner_env_step_counter_test SOURCES env_step_counter_test.cpp
+  LIBS mact::learner mact::rollout LABEL unit TIMEOUT 60)
