@@ -7,8 +7,6 @@
 // bit-identically, and stop() ends the run inside a stage.
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,41 +15,21 @@
 #include "learner/ppo_trainer.h"
 #include "learner/training_stages.h"
 #include "tests/common/process/process_test_util.h"
+#include "tests/learner/staged_run_util.h"
 
 namespace mact::learner {
 namespace {
 
-std::string file_text(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> lines_of(const std::string& path) {
-  std::vector<std::string> lines;
-  std::istringstream in(file_text(path));
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::string last_field(const std::string& line) { return line.substr(line.rfind(',') + 1); }
-
-// The curve's rows without wall_seconds (the only column that depends on the clock).
-std::vector<std::string> without_wall_seconds(const std::vector<std::string>& lines) {
-  std::vector<std::string> out;
-  for (const std::string& line : lines) {
-    const std::size_t first = line.find(',');
-    const std::size_t second = line.find(',', first + 1);
-    out.push_back(line.substr(0, first) + line.substr(second));
-  }
-  return out;
-}
+using testing::file_text;
+using testing::last_field;
+using testing::lines_of;
+using testing::without_wall_seconds;
 
 class PpoStagesRun : public ::testing::Test {
  protected:
   void SetUp() override {
     scenario_ = dir_.file("scenario_2.yaml");
-    std::ofstream(scenario_) << "base: deploy/configs/scenario_5.yaml\n"
-                                "arena:\n  obstacles: []\nagents:\n  num_agents: 2\nepisode:\n  max_steps: 200\n";
+    testing::write_two_agent_scenario(scenario_);
     // One rollout = 64 steps x 2 arenas = 128 env steps, up to 256 samples:
     // at most 2 minibatches x 2 epochs = 4 gradient steps per rollout.
     config_ = dir_.file("staged_ppo.yaml");

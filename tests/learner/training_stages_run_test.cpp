@@ -6,8 +6,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,42 +14,21 @@
 #include "common/util/config_error.h"
 #include "learner/training_stages.h"
 #include "tests/common/process/process_test_util.h"
+#include "tests/learner/staged_run_util.h"
 
 namespace mact::learner {
 namespace {
 
-std::string file_text(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> lines_of(const std::string& path) {
-  std::vector<std::string> lines;
-  std::istringstream in(file_text(path));
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  return lines;
-}
-
-std::string last_field(const std::string& line) { return line.substr(line.rfind(',') + 1); }
-
-// The combined curve's rows without wall_seconds (the only column that depends on the clock).
-std::vector<std::string> without_wall_seconds(const std::vector<std::string>& lines) {
-  std::vector<std::string> out;
-  for (const std::string& line : lines) {
-    const std::size_t first = line.find(',');
-    const std::size_t second = line.find(',', first + 1);
-    out.push_back(line.substr(0, first) + line.substr(second));
-  }
-  return out;
-}
+using testing::file_text;
+using testing::last_field;
+using testing::lines_of;
+using testing::without_wall_seconds;
 
 class TrainingStagesRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    // A scenario overlay: the 5-agent scenario with 2 agents, no cylinders, short episodes.
     scenario_ = dir_.file("scenario_2.yaml");
-    std::ofstream(scenario_) << "base: deploy/configs/scenario_5.yaml\n"
-                                "arena:\n  obstacles: []\nagents:\n  num_agents: 2\nepisode:\n  max_steps: 200\n";
+    testing::write_two_agent_scenario(scenario_);
     config_ = dir_.file("staged.yaml");
     std::ofstream(config_) << "base: deploy/configs/reference_5.yaml\n"
                               "scenario: " << scenario_ << "\n"
