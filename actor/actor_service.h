@@ -18,9 +18,9 @@
 #include <cstdint>
 #include <string>
 
-#include "common/rollout/rollout.h"
 #include "common/dds/service_config.h"
 #include "common/replay/incarnation.h"
+#include "common/rollout/rollout.h"
 #include "common/sim/scenario_config.h"
 
 namespace mact::actor {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "common/rollout/evaluation.h"
 #include "actor/evaluation_report.h"
 #include "common/baselines/baselines_config.h"
 #include "common/policy/policy_factory.h"
+#include "common/rollout/evaluation.h"
 #include "common/sim/arena.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/config_error.h"

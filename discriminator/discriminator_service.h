@@ -12,9 +12,9 @@
 #include <cstdint>
 
 #include "common/dds/service_config.h"
-#include "common/sim/scenario_config.h"
 #include "common/energy/beta_solver.h"
 #include "common/energy/energy_model.h"
+#include "common/sim/scenario_config.h"
 
 namespace mact::discriminator {
 

@@ -11,21 +11,21 @@
 #include <map>
 #include <memory>
 
-#include "common/rollout/evaluation.h"
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
 #include "common/nn/serialization.h"
 #include "common/policy/learned_policy.h"
+#include "common/rollout/evaluation.h"
 #include "common/sim/arena.h"
 #include "common/util/config_error.h"
 #include "idl/betaPubSubTypes.h"
 #include "idl/policyPubSubTypes.h"
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
-#include "learner/learner_core.h"
 #include "learner/env_step_counter.h"
+#include "learner/learner_core.h"
 #include "learner/rate_limiter.h"
 #include "learner/training_run.h"
 

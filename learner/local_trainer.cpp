@@ -8,18 +8,18 @@
 #include <memory>
 #include <random>
 
+#include "common/check.h"
+#include "common/energy/discriminator_core.h"
+#include "common/policy/learned_policy.h"
+#include "common/replay/continuous_buffer.h"
 #include "common/rollout/evaluation.h"
 #include "common/rollout/rollout.h"
-#include "common/check.h"
-#include "common/policy/learned_policy.h"
 #include "common/sim/arena_batch.h"
 #include "common/sim/observation.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
-#include "common/replay/continuous_buffer.h"
 #include "learner/learner_core.h"
 #include "learner/training_run.h"
-#include "common/energy/discriminator_core.h"
 
 namespace mact::learner {
 

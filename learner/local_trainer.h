@@ -14,13 +14,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/dds/service_config.h"
-#include "common/sim/scenario_config.h"
 #include "common/energy/beta_solver.h"
 #include "common/energy/discriminator_core.h"
 #include "common/energy/energy_model.h"
+#include "common/replay/mixup.h"
+#include "common/sim/scenario_config.h"
 #include "learner/learner_core.h"
 #include "learner/learning_curve.h"
-#include "common/replay/mixup.h"
 #include "learner/sac.h"
 
 namespace mact::learner {

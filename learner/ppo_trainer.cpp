@@ -6,9 +6,9 @@
 #include <cmath>
 #include <fstream>
 
-#include "common/rollout/evaluation.h"
 #include "common/check.h"
 #include "common/policy/learned_policy.h"
+#include "common/rollout/evaluation.h"
 #include "common/sim/arena_batch.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"

@@ -6,8 +6,8 @@
 
 #include <spdlog/spdlog.h>
 
-#include "common/rollout/evaluation.h"
 #include "common/check.h"
+#include "common/rollout/evaluation.h"
 #include "common/util/rng.h"
 
 namespace mact::learner {

@@ -42,8 +42,8 @@
 
 #include <cstdint>
 
-#include "common/util/rng.h"
 #include "common/energy/energy_model.h"
+#include "common/util/rng.h"
 
 namespace mact::common {
 

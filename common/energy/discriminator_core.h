@@ -8,12 +8,12 @@
 
 #include <cstdint>
 
+#include "common/energy/beta_solver.h"
+#include "common/energy/energy_model.h"
 #include "common/replay/continuous_buffer.h"
 #include "common/replay/transition_batch.h"
 #include "common/util/rng.h"
 #include "common/util/yaml_fields.h"
-#include "common/energy/beta_solver.h"
-#include "common/energy/energy_model.h"
 
 namespace mact::common {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 
 #include "common/check.h"
-#include "common/util/config_error.h"
 #include "common/replay/mixup.h"
+#include "common/util/config_error.h"
 
 namespace mact::common {
 

@@ -30,8 +30,8 @@
 #include "common/nn/matrix.h"
 #include "common/nn/mlp.h"
 #include "common/nn/optimizer.h"
-#include "common/util/rng.h"
 #include "common/replay/transition_batch.h"
+#include "common/util/rng.h"
 
 namespace mact::common {
 

@@ -4,11 +4,11 @@
 // policy.bin it wrote (the file mact_evaluate and the gateway load).
 #include <gtest/gtest.h>
 
-#include "common/rollout/evaluation.h"
-#include "common/util/config_error.h"
 #include "common/nn/gaussian_policy.h"
 #include "common/policy/learned_policy.h"
+#include "common/rollout/evaluation.h"
 #include "common/sim/arena.h"
+#include "common/util/config_error.h"
 #include "learner/ppo_trainer.h"
 #include "tests/common/process/process_test_util.h"
 

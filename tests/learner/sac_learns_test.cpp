@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include "common/policy/learned_policy.h"
 #include "common/rollout/evaluation.h"
 #include "common/util/config_error.h"
-#include "common/policy/learned_policy.h"
 #include "learner/local_trainer.h"
 #include "tests/common/process/process_test_util.h"
 
