@@ -29,34 +29,35 @@ class EnvStepCounter {
 
   /// The env steps this (accepted) chunk adds.
   std::int64_t add(const common::TransitionChunk& chunk) {
-    const Key key{chunk.actor_id, chunk.incarnation, chunk.episode_id};
-    const std::int64_t first = chunk.first_step;
-    const std::int64_t end = first + chunk.steps();
-    auto [it, inserted] = reached_.try_emplace(key, first);
+    auto [it, inserted] = reached_.try_emplace(key(chunk), chunk.first_step);
     if (inserted) {
-      order_.push_back(key);
+      order_.push_back(it->first);
       if (order_.size() > max_episodes_) {
         reached_.erase(order_.front());
         order_.pop_front();
       }
     }
-    const std::int64_t added = std::max<std::int64_t>(0, end - std::max(it->second, first));
-    it->second = std::max(it->second, end);
+    const std::int64_t added = beyond(it->second, chunk);
+    it->second = std::max<std::int64_t>(it->second, std::int64_t{chunk.first_step} + chunk.steps());
     return added;
   }
 
   /// What add(chunk) would return, without counting it.
   std::int64_t would_add(const common::TransitionChunk& chunk) const {
-    const std::int64_t first = chunk.first_step;
-    const std::int64_t end = first + chunk.steps();
-    const auto it = reached_.find(Key{chunk.actor_id, chunk.incarnation, chunk.episode_id});
-    return std::max<std::int64_t>(0, end - (it == reached_.end() ? first : std::max(it->second, first)));
+    const auto it = reached_.find(key(chunk));
+    return beyond(it == reached_.end() ? chunk.first_step : it->second, chunk);
   }
 
   std::size_t episodes_tracked() const { return reached_.size(); }
 
  private:
   using Key = std::tuple<std::uint32_t, std::uint32_t, std::uint64_t>;  // actor, incarnation, episode
+  static Key key(const common::TransitionChunk& c) { return {c.actor_id, c.incarnation, c.episode_id}; }
+  /// The chunk's steps past `reached` (its episode's furthest step so far).
+  static std::int64_t beyond(std::int64_t reached, const common::TransitionChunk& c) {
+    const std::int64_t first = c.first_step;
+    return std::max<std::int64_t>(0, first + c.steps() - std::max(reached, first));
+  }
   std::size_t max_episodes_;
   std::map<Key, std::int64_t> reached_;  // the furthest step reached (exclusive)
   std::deque<Key> order_;                // first seen, oldest first

@@ -13,24 +13,28 @@ libs_learner="mact::learner mact::local_trainer mact::ppo mact::learner_service"
 libs_discriminator="mact::discriminator_service"
 libs_gateway="mact::gateway mact::gateway_service"
 status=0
+# violation MESSAGE KIND PATTERN: report the lines of $root/$from's sources
+# (KIND src: *.h, *.cpp) or CMakeLists.txt files (KIND cmake) that match.
+violation() {
+  if [ "$2" = src ]; then
+    hits=$(grep -rn --include='*.h' --include='*.cpp' -E "$3" "$root/$from" || true)
+  else
+    hits=$(grep -rn --include='CMakeLists.txt' -E "$3" "$root/$from" || true)
+  fi
+  [ -z "$hits" ] && return
+  echo "$1:"
+  echo "$hits" | sed 's/^/  /'
+  status=1
+}
 for from in $parts common; do
   [ -d "$root/$from" ] || { echo "check_layering: $root/$from: no such folder" >&2; exit 2; }
   for to in $parts; do
     [ "$from" = "$to" ] && continue
-    hits=$(grep -rn --include='*.h' --include='*.cpp' "^[[:space:]]*#[[:space:]]*include[[:space:]]*\"$to/" "$root/$from" || true)
-    if [ -n "$hits" ]; then
-      echo "$from/ includes $to/ (use common/ for what both need):"
-      echo "$hits" | sed 's/^/  /'
-      status=1
-    fi
+    violation "$from/ includes $to/ (use common/ for what both need)" src \
+      "^[[:space:]]*#[[:space:]]*include[[:space:]]*\"$to/"
     eval "to_libs=\$libs_$to"
     for lib in $to_libs; do
-      hits=$(grep -rn --include='CMakeLists.txt' -E "(^|[[:space:]])$lib([[:space:]]|\)|$)" "$root/$from" || true)
-      if [ -n "$hits" ]; then
-        echo "$from/ links $lib (a library of $to/):"
-        echo "$hits" | sed 's/^/  /'
-        status=1
-      fi
+      violation "$from/ links $lib (a library of $to/)" cmake "(^|[[:space:]])$lib([[:space:]]|\)|$)"
     done
   done
 done
