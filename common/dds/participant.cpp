@@ -1,5 +1,13 @@
 #include "common/dds/participant.h"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
+
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
@@ -11,6 +19,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 
 #include "common/dds/dds_error.h"
 #include "common/util/config_error.h"
@@ -24,6 +33,56 @@ namespace {
 // Fast DDS maps domain ids to UDP ports 7400 + 250 * domain; above 232 the
 // ports overflow 16 bits.
 constexpr std::uint32_t kMaxDomainId = 232;
+
+// True if a UDP socket can bind 127.0.0.1:port now.
+bool loopback_udp_port_free(std::uint32_t port) {
+  if (port > 65535) return false;
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = ::bind(fd, reinterpret_cast<const sockaddr*>(&address), sizeof(address)) == 0;
+  ::close(fd);
+  return free;
+}
+
+// Fast DDS 2.9 gives a participant the lowest id whose UDP port is free, and
+// its shared-memory input port the number of that id's user-unicast UDP port
+// (/dev/shm/fastrtps_port<N>). A process killed by a signal leaves that port
+// behind. The next participant to take the id deletes the port and makes a
+// new one, and the processes that were writing to the dead process keep
+// writing into the deleted one unless Fast DDS's watchdog marked it broken,
+// which it does only when the dead listener was waiting or reading (fixed
+// upstream after 2.9: eProsima/Fast-DDS pull requests 4728 and 4737). Every
+// message to the new process is then lost: an actor restarted with kill -9
+// never got a policy (CI, 2026-12-15). So, with shared memory on, a
+// participant takes the lowest id whose shared-memory port is neither in use
+// nor left by a dead process and whose UDP port is free; -1 (Fast DDS's own
+// choice) if the profile sets an id, has no shared memory, or every id that
+// discovery reaches (maxInitialPeersRange) is taken: `fastdds shm clean`
+// removes the ports dead processes left.
+std::int32_t participant_id_avoiding_dead_ports(const fdds::DomainParticipantQos& qos, std::uint32_t domain_id) {
+  if (qos.wire_protocol().participant_id >= 0) return -1;
+  const auto& transports = qos.transport().user_transports;
+  const bool shared_memory = std::any_of(transports.begin(), transports.end(), [](const auto& t) {
+    return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+  });
+  if (!shared_memory || !std::filesystem::is_directory("/dev/shm")) return -1;
+  std::uint32_t reach = 0;
+  for (const auto& t : transports) reach = std::max(reach, t->max_initial_peers_range());
+  const auto& port = qos.wire_protocol().port;
+  for (std::uint32_t id = 0; id < reach; ++id) {
+    const std::uint32_t base = port.portBase + port.domainIDGain * domain_id + port.participantIDGain * id;
+    const std::string shm_port = "/dev/shm/fastrtps_port" + std::to_string(base + port.offsetd3);
+    std::error_code ec;
+    if (std::filesystem::exists(shm_port, ec) || ec) continue;
+    if (!loopback_udp_port_free(base + port.offsetd1) || !loopback_udp_port_free(base + port.offsetd3)) continue;
+    return static_cast<std::int32_t>(id);
+  }
+  return -1;
+}
 
 }  // namespace
 
@@ -41,6 +100,8 @@ Participant::Participant(std::uint32_t domain_id, std::string_view profile,
     throw ConfigError("DDS participant profile '" + profile_name +
                       "': not in the loaded profiles (call load_profiles() first)");
   }
+  const std::int32_t id = participant_id_avoiding_dead_ports(qos, domain_id);
+  if (id >= 0) qos.wire_protocol().participant_id = id;
   // Discovery callbacks are not gated by the mask; entity statuses stay with
   // the entities' own listeners (none) so wait-based reads keep working.
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(domain_id), qos,

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/stat.h>
 
 #include <chrono>
 #include <filesystem>
@@ -151,6 +152,19 @@ class ServiceTest : public testing::ProcessFixture {
     return std::nullopt;
   }
   static std::uint64_t number(const std::smatch& m, int k) { return std::stoull(m[k].str()); }
+
+  /// Fast DDS's shared-memory ports (/dev/shm/fastrtps_port<N>; the test's own
+  /// /dev/shm, tests/common/dds/run_isolated.sh), name -> inode.
+  static std::map<std::string, std::uint64_t> shm_ports() {
+    std::map<std::string, std::uint64_t> ports;
+    const std::regex port(R"(fastrtps_port\d+)");
+    for (const auto& entry : std::filesystem::directory_iterator("/dev/shm")) {
+      const std::string name = entry.path().filename().string();
+      struct stat st {};
+      if (std::regex_match(name, port) && ::stat(entry.path().c_str(), &st) == 0) ports[name] = st.st_ino;
+    }
+    return ports;
+  }
 
   std::vector<std::string> logs_;
 };
@@ -321,11 +335,22 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   EXPECT_GT(observer.learner()->beta(), 0.0f);
   EXPECT_GT(observer.learner()->updates(), updates) << "the learner trains on without the discriminator";
 
-  // (3) kill -9 an actor, restart it with the same id.
+  // (3) kill -9 an actor, restart it with the same id. The restarted actor
+  // takes a shared-memory port of its own: reopening one a killed process
+  // left (the discriminator's, actor 2's) would remake it under the writers
+  // still mapping the old one (common/dds/participant.cpp).
   ASSERT_TRUE(child("actor_2").signal(SIGKILL));
   ASSERT_TRUE(child("actor_2").wait_for_exit(seconds(5)));
+  const std::map<std::string, std::uint64_t> ports_before = shm_ports();
   actor(kDomain, 2, {}, "actor_2_again");
-  ASSERT_TRUE(wait_for_log("actor_2_again", R"(first policy, version (\d+))", seconds(30)));
+  ASSERT_TRUE(wait_for_log("actor_2_again", R"(first policy, version (\d+))", seconds(30)))
+      << "learner log:\n" << log("learner") << "\nactor 1 log:\n" << log("actor_1");
+  const std::map<std::string, std::uint64_t> ports_after = shm_ports();
+  EXPECT_EQ(ports_after.size(), ports_before.size() + 1) << "one new port, the restarted actor's";
+  for (const auto& [name, inode] : ports_before) {
+    const auto it = ports_after.find(name);
+    EXPECT_TRUE(it != ports_after.end() && it->second == inode) << name << " was removed or remade";
+  }
 
   // (2) kill -9 the learner, leave a half-written checkpoint as a kill during the write does;
   // first let a checkpoint be written after the learner took the new
