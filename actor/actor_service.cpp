@@ -194,8 +194,19 @@ void ActorService::run() {
   // soon as its transitions reader exists.
   spdlog::info("actor {}: waiting for the learner's first policy on {}", rollout_config.actor_id,
                dds::topic_name(sc.topic_prefix, dds::kPolicyTopic));
+  // Every 5 s of waiting says what the actor sees: no learner matched (not
+  // running, another domain or profile) or a learner matched whose policy has
+  // not arrived (a transport problem worth reporting).
+  const auto wait_start = Clock::now();
+  auto next_wait_log = wait_start + std::chrono::seconds(5);
   while (!stop_.load() && !policy) {
     if (policy_reader.wait_for_data(std::chrono::milliseconds(100))) take_policy();
+    if (!policy && Clock::now() >= next_wait_log) {
+      next_wait_log += std::chrono::seconds(5);
+      spdlog::warn("actor {}: no policy yet after {:.0f} s; {} policy writer(s), {} transitions reader(s) matched",
+                   rollout_config.actor_id, std::chrono::duration<double>(Clock::now() - wait_start).count(),
+                   policy_reader.matched_writers(), chunk_writer.matched_readers());
+    }
   }
   while (!stop_.load() && chunk_writer.matched_readers() == 0) {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
