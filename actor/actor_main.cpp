@@ -28,12 +28,14 @@ int main(int argc, char** argv) {
   std::int64_t max_env_steps = 0;
   std::int64_t num_arenas = -1;
   std::int64_t chunk_length = -1;
+  std::int64_t seed = -1;
   bool ros2_names = false;
   bool synthetic = false;
   app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("--actor-id", actor_id, "this actor's id, unique on the domain (>= 1)")->capture_default_str();
   app.add_option("--incarnation", incarnation, "override: incarnation (default: from the clock, grows on restart)");
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");
+  app.add_option("-s,--seed", seed, "override: run seed (seed, >= 0); each actor derives its own from it and its id");
   app.add_option("--arenas", num_arenas, "override: arenas (num_arenas)");
   app.add_option("--chunk-length", chunk_length, "override: steps per chunk (service.chunk_length)");
   app.add_flag("--synthetic", synthetic, "benchmark: resend pre-built chunks instead of stepping the arenas");
@@ -48,6 +50,7 @@ int main(int argc, char** argv) {
     config.rollout.incarnation = incarnation >= 0 ? static_cast<std::uint32_t>(incarnation)
                                                   : mact::actor::clock_incarnation();
     if (domain >= 0) config.service.domain = static_cast<std::uint32_t>(domain);
+    if (seed >= 0) config.base_seed = static_cast<std::uint64_t>(seed);
     if (num_arenas > 0) config.rollout.num_arenas = static_cast<int>(num_arenas);
     if (chunk_length > 0) config.rollout.chunk_length = static_cast<int>(chunk_length);
     config.max_env_steps = max_env_steps;

@@ -22,15 +22,18 @@ int main(int argc, char** argv) {
                "keys of a training config (the same file the learner reads)."};
   std::string config_path = "deploy/configs/reference_10.yaml";
   std::int64_t domain = -1;
+  std::int64_t seed = -1;
   double max_seconds = 0.0;
   app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("--domain", domain, "override: DDS domain id (service.domain)");
+  app.add_option("-s,--seed", seed, "override: run seed (seed, >= 0)");
   app.add_option("--max-seconds", max_seconds, "stop after this long (0: until SIGINT/SIGTERM)")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
   try {
     mact::discriminator::DiscriminatorServiceConfig config =
         mact::discriminator::load_discriminator_config(config_path);
     if (domain >= 0) config.service.domain = static_cast<std::uint32_t>(domain);
+    if (seed >= 0) config.seed = static_cast<std::uint64_t>(seed);
     config.max_seconds = max_seconds;
     config.validate();
     mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());

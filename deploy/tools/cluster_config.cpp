@@ -65,6 +65,7 @@ ChildPlan make_plan(const ClusterConfig& c, const std::string& name, const RoleC
   plan.spec.argv = {program_path(c.bin_dir, role.program)};
   add_flag(plan.spec.argv, c.flags.config, role.config);
   add_flag(plan.spec.argv, c.flags.domain, std::to_string(c.domain));
+  if (c.seed >= 0) add_flag(plan.spec.argv, c.flags.seed, std::to_string(c.seed));
   plan.options.restart.policy = c.restart_policy;
   plan.options.restart.max_restarts = c.max_restarts;
   plan.options.restart.backoff = to_milliseconds(c.backoff_seconds);
@@ -85,6 +86,7 @@ void ClusterConfig::validate() const {
   const std::string c = source.empty() ? std::string("cluster") : source;
   if (output_dir.empty()) throw common::ConfigError(c + ".output_dir: must not be empty");
   common::require(domain >= 0 && domain <= 232, c, "domain", domain, "an integer in [0, 232]");
+  common::require(seed >= -1, c, "seed", seed, "an integer >= 0 (or -1: each config's own)");
   const bool needs_config = !flags.config.empty();
   validate_role(c + ".learner", learner, needs_config);
   if (discriminator_enabled) validate_role(c + ".discriminator", discriminator, needs_config);
@@ -106,6 +108,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   reader.read("bin_dir", config.bin_dir);
   reader.read("output_dir", config.output_dir);
   reader.read("domain", config.domain);
+  reader.read("seed", config.seed);
   reader.read("terminate_grace_seconds", config.terminate_grace_seconds);
   read_role(reader, "learner", config.learner, nullptr);
   read_role(reader, "discriminator", config.discriminator, &config.discriminator_enabled);
@@ -136,6 +139,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   flags.read("domain", config.flags.domain);
   flags.read("output_dir", config.flags.output_dir);
   flags.read("actor_id", config.flags.actor_id);
+  flags.read("seed", config.flags.seed);
   flags.finish();
 
   reader.finish();

@@ -6,6 +6,7 @@
 /// relative to the folder mact_launch runs in, not to the YAML file: the
 /// children run there too and get the paths as written.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@ struct ChildFlags {
   std::string domain = "--domain";
   std::string output_dir = "-o";  ///< learner only
   std::string actor_id = "--actor-id";
+  std::string seed = "--seed";  ///< every child, when ClusterConfig::seed >= 0
 };
 
 struct ClusterConfig {
@@ -43,6 +45,9 @@ struct ClusterConfig {
   std::string output_dir = "runs/cluster";
   /// DDS domain id, in [0, 232].
   int domain = 0;
+  /// The run seed given to every child (flags.seed), >= 0; -1 (the default):
+  /// none given, each child reads its config's own `seed`.
+  std::int64_t seed = -1;
 
   RoleConfig learner{"", "learner/mact_learner", {}, 30.0};
   RoleConfig discriminator{"", "discriminator/mact_discriminator", {}, 5.0};
@@ -81,9 +86,9 @@ struct ChildPlan {
 /// enabled), actor_1..actor_N, each with its log in <output_dir>/logs/<name>.log.
 /// Stop order: actors first, then the discriminator, the learner last.
 /// The one place the children's argv is built:
-///   <bin_dir>/<learner.program> -c <learner.config> --domain D -o <output_dir> <extra_args>
-///   <bin_dir>/<discriminator.program> -c <config> --domain D <extra_args>
-///   <bin_dir>/<actor.program> -c <config> --domain D --actor-id K <extra_args>
+///   <bin_dir>/<learner.program> -c <learner.config> --domain D [--seed S] -o <output_dir> <extra_args>
+///   <bin_dir>/<discriminator.program> -c <config> --domain D [--seed S] <extra_args>
+///   <bin_dir>/<actor.program> -c <config> --domain D [--seed S] --actor-id K <extra_args>
 std::vector<ChildPlan> plan_children(const ClusterConfig& config);
 
 }  // namespace mact::launch

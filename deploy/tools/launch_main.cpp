@@ -38,6 +38,7 @@ void install_signal_handlers() {
 struct Overrides {
   std::string bin_dir, output_dir;
   int domain = -1, actors = -1;
+  std::int64_t seed = -1;
 };
 
 void apply(const Overrides& o, mact::launch::ClusterConfig& config) {
@@ -45,6 +46,7 @@ void apply(const Overrides& o, mact::launch::ClusterConfig& config) {
   if (!o.output_dir.empty()) config.output_dir = o.output_dir;
   if (o.domain >= 0) config.domain = o.domain;
   if (o.actors >= 0) config.actor_count = o.actors;
+  if (o.seed >= 0) config.seed = o.seed;
   config.validate();
 }
 
@@ -97,6 +99,7 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output-dir", o.output_dir, "override: output_dir");
   app.add_option("--domain", o.domain, "override: DDS domain id (0..232)");
   app.add_option("--actors", o.actors, "override: actors.count");
+  app.add_option("-s,--seed", o.seed, "override: seed, the run seed given to every child (>= 0)");
   app.add_option("--from-stage", from_stage,
                  "staged training config: start at this stage (the earlier ones' curve.csv and "
                  "checkpoint.bin must be in their folders; it resumes from its own "

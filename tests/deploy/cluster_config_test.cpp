@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -96,6 +97,27 @@ TEST_F(ClusterConfigTest, FlagsProgramsAndExtraArgsAreOverridable) {
   EXPECT_EQ(plans[1].options.restart.backoff.count(), 500);
   EXPECT_EQ(plans[1].options.restart.max_backoff.count(), 2000);
   EXPECT_EQ(plans[1].options.terminate_grace.count(), 1000);
+}
+
+TEST_F(ClusterConfigTest, ASeedReachesEveryChild) {
+  ClusterConfig config = load_cluster_config(write("bin_dir: b\noutput_dir: o\ndomain: 7\nseed: 3\n" + roles()));
+  EXPECT_EQ(config.seed, 3);
+  std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].spec.argv,
+            (Args{"b/learner/mact_learner", "-c", kFakeConfigs + "/learner.yaml", "--domain", "7", "--seed", "3",
+                  "-o", "o"}));
+  EXPECT_EQ(plans[1].spec.argv, (Args{"b/discriminator/mact_discriminator", "-c",
+                                      kFakeConfigs + "/discriminator.yaml", "--domain", "7", "--seed", "3"}));
+  EXPECT_EQ(plans[3].spec.argv, (Args{"b/actor/mact_actor", "-c", kFakeConfigs + "/actor.yaml", "--domain", "7",
+                                      "--seed", "3", "--actor-id", "2"}));
+  // mact_launch --seed sets the field after loading; -1 (the default) gives none.
+  config.seed = -1;
+  plans = plan_children(config);
+  for (const ChildPlan& plan : plans) {
+    EXPECT_EQ(std::count(plan.spec.argv.begin(), plan.spec.argv.end(), "--seed"), 0) << plan.spec.name;
+  }
+  EXPECT_NE(error_of(roles() + "seed: -2\n").find("cluster.yaml.seed = -2"), std::string::npos);
 }
 
 TEST_F(ClusterConfigTest, UnknownKeyNamesFileAndKey) {
