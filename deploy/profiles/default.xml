@@ -101,8 +101,11 @@
     </data_reader>
 
     <!-- mact/policy: reliable, transient-local, keep-last 1: a late actor or gateway gets the newest
-         policy at once. Samples are ~0.4-1.2 MB: asynchronous publication so write() does not
-         wait for the fragments to go out. -->
+         policy at once. Synchronous publication: on this host a sample (0.1 MB at the default
+         network size, up to 1.2 MB) is one shared-memory message written from the learner's own
+         thread, with no hand-off to a publication thread that has to wait for a core: publish ->
+         applied p99 5.6-7.0 ms against 13.3-19.5 ms asynchronous (docs/BENCHMARKS.md, "Hot swap").
+         multihost_udp.xml keeps asynchronous publication for the 64 KB fragments over UDP. -->
     <data_writer profile_name="mact_policy_writer">
       <topic>
         <historyQos><kind>KEEP_LAST</kind><depth>1</depth></historyQos>
@@ -111,7 +114,7 @@
       <qos>
         <durability><kind>TRANSIENT_LOCAL</kind></durability>
         <reliability><kind>RELIABLE</kind><max_blocking_time><sec>1</sec><nanosec>0</nanosec></max_blocking_time></reliability>
-        <publishMode><kind>ASYNCHRONOUS</kind></publishMode>
+        <publishMode><kind>SYNCHRONOUS</kind></publishMode>
       </qos>
       <times><heartbeatPeriod><sec>0</sec><nanosec>100000000</nanosec></heartbeatPeriod></times>
       <historyMemoryPolicy>PREALLOCATED_WITH_REALLOC</historyMemoryPolicy>

@@ -1,6 +1,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -87,18 +88,28 @@ TEST(DdsProfiles, UnknownParticipantProfileAndBadDomainAreConfigErrors) {
 }
 
 // multihost_udp.xml must carry exactly the topic QoS of default.xml: only the
-// participant/transport part may differ.
+// participant/transport part, comments and the publication mode (how a writer
+// sends, not a QoS readers match on) may differ. The policy is published
+// synchronously on shared memory and asynchronously over UDP (its fragments).
 TEST(DdsProfiles, MultihostFileHasTheSameTopicQos) {
   const std::string local = read_text(kSourceDir / "deploy/profiles/default.xml");
   const std::string multihost = read_text(kSourceDir / "deploy/profiles/multihost_udp.xml");
   const auto qos_part = [](const std::string& text) {
     const auto begin = text.find("<data_writer");
     const auto end = text.rfind("</profiles>");
-    return begin == std::string::npos || end == std::string::npos ? std::string()
-                                                                    : text.substr(begin, end - begin);
+    if (begin == std::string::npos || end == std::string::npos) return std::string();
+    std::string part = text.substr(begin, end - begin);
+    part = std::regex_replace(part, std::regex(R"(\s*<!--[\s\S]*?-->)"), "");
+    return std::regex_replace(part, std::regex(R"(\s*<publishMode>.*?</publishMode>)"), "");
   };
   ASSERT_FALSE(qos_part(local).empty());
   EXPECT_EQ(qos_part(local), qos_part(multihost));
+  const auto policy_writer = [](const std::string& text) {
+    const auto begin = text.find("<data_writer profile_name=\"mact_policy_writer\">");
+    return begin == std::string::npos ? std::string() : text.substr(begin, text.find("</data_writer>", begin) - begin);
+  };
+  EXPECT_NE(policy_writer(local).find("<publishMode><kind>SYNCHRONOUS</kind></publishMode>"), std::string::npos);
+  EXPECT_NE(policy_writer(multihost).find("<publishMode><kind>ASYNCHRONOUS</kind></publishMode>"), std::string::npos);
   for (const QosProfiles& pair : {kTransitionsQos, kPolicyQos, kBetaQos, kEpisodesQos, kStatsQos,
                                   kMocapQos, kWheelCmdQos, kEStopQos}) {
     EXPECT_NE(local.find("profile_name=\"" + std::string(pair.writer) + "\""), std::string::npos)
