@@ -56,8 +56,9 @@ bool loopback_udp_port_free(std::uint32_t port) {
 // writing into the deleted one unless Fast DDS's watchdog marked it broken,
 // which it does only when the dead listener was waiting or reading (fixed
 // upstream after 2.9: eProsima/Fast-DDS pull requests 4728 and 4737). Every
-// message to the new process is then lost: an actor restarted with kill -9
-// never got a policy (CI, 2026-12-15). So, with shared memory on, a
+// message to the new process is then lost (our reading of a CI run where an
+// actor restarted after kill -9 got no policy in 30 s; reproduced here: the
+// restarted actor took the killed one's id and remade its port). So, with shared memory on, a
 // participant takes the lowest id whose shared-memory port is neither in use
 // nor left by a dead process and whose UDP port is free; -1 (Fast DDS's own
 // choice) if the profile sets an id, has no shared memory, or every id that
