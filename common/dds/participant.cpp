@@ -66,13 +66,13 @@ bool loopback_udp_port_free(std::uint32_t port) {
 // removes the ports dead processes left.
 std::int32_t participant_id_avoiding_dead_ports(const fdds::DomainParticipantQos& qos, std::uint32_t domain_id) {
   if (qos.wire_protocol().participant_id >= 0) return -1;
-  const auto& transports = qos.transport().user_transports;
-  const bool shared_memory = std::any_of(transports.begin(), transports.end(), [](const auto& t) {
-    return std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
-  });
+  bool shared_memory = false;
+  std::uint32_t reach = 0;  // the ids discovery pings: the largest maxInitialPeersRange
+  for (const auto& t : qos.transport().user_transports) {
+    shared_memory |= std::dynamic_pointer_cast<eprosima::fastdds::rtps::SharedMemTransportDescriptor>(t) != nullptr;
+    reach = std::max(reach, t->max_initial_peers_range());
+  }
   if (!shared_memory || !std::filesystem::is_directory("/dev/shm")) return -1;
-  std::uint32_t reach = 0;
-  for (const auto& t : transports) reach = std::max(reach, t->max_initial_peers_range());
   const auto& port = qos.wire_protocol().port;
   for (std::uint32_t id = 0; id < reach; ++id) {
     const std::uint32_t base = port.portBase + port.domainIDGain * domain_id + port.participantIDGain * id;

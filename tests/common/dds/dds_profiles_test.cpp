@@ -105,7 +105,7 @@ TEST(DdsProfiles, MultihostFileHasTheSameTopicQos) {
   ASSERT_FALSE(qos_part(local).empty());
   EXPECT_EQ(qos_part(local), qos_part(multihost));
   const auto policy_writer = [](const std::string& text) {
-    const auto begin = text.find("<data_writer profile_name=\"mact_policy_writer\">");
+    const auto begin = text.find("<data_writer profile_name=\"" + std::string(kPolicyQos.writer) + "\">");
     return begin == std::string::npos ? std::string() : text.substr(begin, text.find("</data_writer>", begin) - begin);
   };
   EXPECT_NE(policy_writer(local).find("<publishMode><kind>SYNCHRONOUS</kind></publishMode>"), std::string::npos);
