@@ -117,6 +117,7 @@ std::vector<ReportRow> build_report(std::span<const ScenarioEvaluation> evaluati
       row.danger_rate_walls = all.danger_rate_walls;
       row.not_arrived = all.not_arrived;
       row.near_misses = all.near_misses;
+      row.filtered_rate = all.filtered_rate;
       row.collisions = all.collisions;
       row.common_episodes = static_cast<int>(common.size());
       row.wall_seconds = p.wall_seconds;
@@ -173,8 +174,9 @@ std::string format_markdown(std::span<const ReportRow> rows) {
   out << "| scenario | policy | N | episodes | success | danger-state rate | collisions / episode | "
          "common episodes | extra distance (m) | extra steps | path length (m) | time to goal, last "
          "agent (s) | danger with agents / obstacles / walls | not arrived / episode (within "
-      << fixed(common::kNearMissDistance * 100.0, 0) << " cm) | policy file (sha256) |\n";
-  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
+      << fixed(common::kNearMissDistance * 100.0, 0)
+      << " cm) | actions changed by the safety filter | policy file (sha256) |\n";
+  out << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|\n";
   for (const ReportRow& r : rows) {
     out << "| " << r.scenario << " | " << r.policy << " | " << r.num_agents << " | " << r.episodes
         << " | " << fixed(r.success_rate, 3) << " | " << fixed(r.danger_rate, 4) << " | "
@@ -183,7 +185,8 @@ std::string format_markdown(std::span<const ReportRow> rows) {
         << fixed(r.path_length, 3) << " | " << fixed(r.last_arrival_time, 2) << " | "
         << fixed(r.danger_rate_agents, 4) << " / " << fixed(r.danger_rate_obstacles, 4) << " / "
         << fixed(r.danger_rate_walls, 4) << " | " << fixed(r.not_arrived, 2) << " ("
-        << fixed(r.near_misses, 2) << ") | " << file_cell(r.policy_file, r.policy_sha256) << " |\n";
+        << fixed(r.near_misses, 2) << ") | " << fixed(r.filtered_rate, 4) << " | "
+        << file_cell(r.policy_file, r.policy_sha256) << " |\n";
   }
   out << "\n" << common_note(rows) << "\n";
   return out.str();
@@ -294,7 +297,7 @@ std::string format_csv(std::span<const ReportRow> rows) {
   out << "scenario,policy,num_agents,episodes,success_rate,danger_rate,collisions,common_episodes,"
          "extra_distance,extra_steps,path_length,last_arrival_time,wall_seconds,"
          "danger_rate_agents,danger_rate_obstacles,danger_rate_walls,not_arrived,near_misses,"
-         "policy_file,policy_sha256\n";
+         "filtered_rate,policy_file,policy_sha256\n";
   for (const ReportRow& r : rows) {
     out << r.scenario << ',' << r.policy << ',' << r.num_agents << ',' << r.episodes << ','
         << json_number(r.success_rate) << ',' << json_number(r.danger_rate) << ','
@@ -306,7 +309,7 @@ std::string format_csv(std::span<const ReportRow> rows) {
         << json_number(r.wall_seconds) << ',' << json_number(r.danger_rate_agents) << ','
         << json_number(r.danger_rate_obstacles) << ',' << json_number(r.danger_rate_walls) << ','
         << json_number(r.not_arrived) << ',' << json_number(r.near_misses) << ','
-        << csv_field(r.policy_file) << ',' << r.policy_sha256 << '\n';
+        << json_number(r.filtered_rate) << ',' << csv_field(r.policy_file) << ',' << r.policy_sha256 << '\n';
   }
   return out.str();
 }
@@ -325,6 +328,7 @@ std::string format_json(std::span<const ReportRow> rows) {
         << ", \"danger_rate_walls\": " << json_number(r.danger_rate_walls)
         << ", \"not_arrived\": " << json_number(r.not_arrived)
         << ", \"near_misses\": " << json_number(r.near_misses)
+        << ", \"filtered_rate\": " << json_number(r.filtered_rate)
         << ", \"collisions\": " << json_number(r.collisions)
         << ", \"common_episodes\": " << r.common_episodes
         << ", \"extra_distance\": " << json_number(r.extra_distance)
@@ -345,7 +349,7 @@ std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations)
   std::ostringstream out;
   out << "scenario,policy,seed,success,steps,arrived,collisions,danger_rate,mean_path_length,"
          "mean_extra_distance,mean_extra_steps,mean_return,last_arrival_time,danger_rate_agents,"
-         "danger_rate_obstacles,danger_rate_walls,near_misses\n";
+         "danger_rate_obstacles,danger_rate_walls,near_misses,filtered_steps\n";
   for (const ScenarioEvaluation& s : evaluations) {
     for (const PolicyEvaluation& p : s.policies) {
       for (std::size_t e = 0; e < p.result.episodes.size(); ++e) {
@@ -356,7 +360,8 @@ std::string format_episodes_csv(std::span<const ScenarioEvaluation> evaluations)
             << json_number(m.mean_extra_distance) << ',' << json_number(m.mean_extra_steps) << ','
             << json_number(m.mean_return) << ',' << json_number(m.last_arrival_time) << ','
             << json_number(m.danger_rate_agents) << ',' << json_number(m.danger_rate_obstacles) << ','
-            << json_number(m.danger_rate_walls) << ',' << common::near_misses(m) << '\n';
+            << json_number(m.danger_rate_walls) << ',' << common::near_misses(m) << ','
+            << m.filtered_steps << '\n';
       }
     }
   }

@@ -54,6 +54,8 @@ struct ReportRow {
   /// kNearMissDistance of the goal.
   double not_arrived = 0.0;
   double near_misses = 0.0;
+  /// Share of agent-steps whose action the safety filter changed (0: off).
+  double filtered_rate = 0.0;
   /// Episodes of this scenario that every compared policy solved; the four
   /// fields below are means over them (NaN when there is none).
   int common_episodes = 0;

@@ -20,6 +20,8 @@ GatewayCore::GatewayCore(const GatewayConfig& config)
   commands_.resize(n);
   obs_.resize(static_cast<Eigen::Index>(n), spec_.dim());
   actions_.resize(static_cast<Eigen::Index>(n), 2);
+  safety_robots_.reserve(n);
+  filtered_actions_.reserve(2 * n);
 }
 
 std::optional<int> GatewayCore::robot_by_id(std::uint32_t id) const {
@@ -121,6 +123,7 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
       common::build_observation(spec_, input, obs_.row(static_cast<Eigen::Index>(a)).data());
     }
     policy_->act(obs_, actions_);
+    if (config_.scenario.safety_filter.enabled) filter_actions(acting);
   }
   std::size_t a = 0;
   for (int i = 0; i < n; ++i) {
@@ -136,8 +139,10 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
     in.have_policy = policy_ != nullptr;
     in.estop = estop_.active();
     if (a < acting.size() && acting[a] == i) {
-      in.desired = common::action_to_wheel_speeds(actions_.row(static_cast<Eigen::Index>(a)).data(),
-                                                   config_.scenario.agents.v_max);
+      const float* action = config_.scenario.safety_filter.enabled
+                                ? filtered_actions_.data() + 2 * known_index[static_cast<std::size_t>(i)]
+                                : actions_.row(static_cast<Eigen::Index>(a)).data();
+      in.desired = common::action_to_wheel_speeds(action, config_.scenario.agents.v_max);
       ++a;
     }
     const double dt = r.last_command_time > -1e299 ? now - r.last_command_time : config_.period();
@@ -151,6 +156,30 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
     c.step = counters_.steps;
   }
   return commands_;
+}
+
+void GatewayCore::filter_actions(const std::vector<int>& acting) {
+  // Every tracked robot is in the filter's scene; those that act this step
+  // (fresh pose, not arrived) move, the others stand. actions_ keeps the
+  // policy's actions (lab transitions record those, as the simulator's do).
+  const std::size_t known = neighbours_.size();
+  safety_robots_.resize(known);
+  filtered_actions_.assign(2 * known, 0.0F);
+  for (std::size_t k = 0; k < known; ++k) {
+    const common::AgentKinematics& kin = neighbours_[k].kinematics;
+    safety_robots_[k] = {kin.x, kin.y, kin.heading, false};
+  }
+  for (std::size_t a = 0; a < acting.size(); ++a) {
+    const int i = acting[a];
+    const auto k = static_cast<std::size_t>(known_index_[static_cast<std::size_t>(i)]);
+    safety_robots_[k].moving = !safety_.arrived(i);
+    filtered_actions_[2 * k] = actions_(static_cast<Eigen::Index>(a), 0);
+    filtered_actions_[2 * k + 1] = actions_(static_cast<Eigen::Index>(a), 1);
+  }
+  const common::SafetyScene scene{safety_robots_, config_.scenario.arena.obstacles,
+                                  config_.scenario.arena.half_size, config_.period()};
+  counters_.actions_filtered +=
+      static_cast<std::uint64_t>(common::filter_actions(config_.scenario, scene, filtered_actions_.data()));
 }
 
 const std::vector<RobotCommand>& GatewayCore::stop_all() {

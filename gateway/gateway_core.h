@@ -2,7 +2,9 @@
 /// The gateway's control step, without DDS or sockets (gateway_service.h
 /// wires it to them): mocap poses of every robot -> velocity estimates -> the
 /// simulator's own observation builder (neighbours = the other tracked
-/// robots, obstacles = the lab map) -> the policy -> the simulator's own
+/// robots, obstacles = the lab map) -> the policy -> the simulator's safety
+/// filter when the lab's scenario turns it on (safety_filter.enabled: no
+/// action may drive a robot into a danger state) -> the simulator's own
 /// action-to-wheel mapping -> the safety layer -> one command per robot.
 ///
 ///   GatewayCore core(config);
@@ -28,6 +30,7 @@
 #include "common/nn/matrix.h"
 #include "common/policy/policy.h"
 #include "common/sim/observation.h"
+#include "common/sim/safety_filter.h"
 #include "common/sim/wheels.h"
 #include "gateway/gateway_config.h"
 #include "gateway/lab_transitions.h"
@@ -50,6 +53,9 @@ struct GatewayCounters {
   std::uint64_t poses_ignored = 0;     ///< unknown robot, not newer, non-finite
   std::uint64_t policies_applied = 0;
   std::uint64_t policies_refused = 0;
+  /// Robot-steps whose action the safety filter changed (scenario key
+  /// safety_filter.enabled; common/sim/safety_filter.h).
+  std::uint64_t actions_filtered = 0;
 };
 
 class GatewayCore {
@@ -102,6 +108,10 @@ class GatewayCore {
   const GatewayCounters& counters() const { return counters_; }
 
  private:
+  /// The safety filter over the actions of `acting` (rows of actions_) into
+  /// filtered_actions_ (index = neighbours_).
+  void filter_actions(const std::vector<int>& acting);
+
   struct Robot {
     VelocityEstimator estimator;
     double received = -1e300;
@@ -123,6 +133,9 @@ class GatewayCore {
   std::vector<int> obs_row_;      // robot -> row of obs_ in the last step (-1: none)
   common::RowMatrix obs_;
   common::RowMatrix actions_;
+  // The safety filter's view (index = neighbours_) and its filtered actions.
+  std::vector<common::SafetyRobot> safety_robots_;
+  std::vector<float> filtered_actions_;
   std::vector<RobotCommand> commands_;
 };
 

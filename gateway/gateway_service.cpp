@@ -353,9 +353,12 @@ void GatewayService::run() {
       const std::vector<double> recent(counters_.latency_ms.end() - static_cast<std::ptrdiff_t>(k),
                                        counters_.latency_ms.end());
       spdlog::info("gateway: step {}, policy {} v{}, {} of {} moving{}{}; pose-in to command-out p50 {:.2f} ms, "
-                   "p99 {:.2f} ms", core.counters().steps, core.policy_name(), core.policy_version(), moving, n,
+                   "p99 {:.2f} ms{}", core.counters().steps, core.policy_name(), core.policy_version(), moving, n,
                    stopped.empty() ? "" : ", stopped:", stopped, common::percentile(recent, 50),
-                   common::percentile(recent, 99));
+                   common::percentile(recent, 99),
+                   config_.scenario.safety_filter.enabled
+                       ? fmt::format("; safety filter changed {} actions", core.counters().actions_filtered)
+                       : std::string());
       if (lab) {
         spdlog::info("gateway: transitions: {} chunks published, {} waiting, {} dropped; {} episodes, {} arrivals",
                      counters_.chunks_published, pending.size(), counters_.chunks_dropped, lab->counters().episodes,

@@ -50,6 +50,9 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
     s.danger_rate_walls += e.danger_rate_walls;
     s.collisions += e.collisions;
     s.mean_return += e.mean_return;
+    int agent_steps = 0;
+    for (const auto& a : e.agents) agent_steps += a.steps_before_arrival;
+    if (agent_steps > 0) s.filtered_rate += static_cast<double>(e.filtered_steps) / agent_steps;
     for (const auto& a : e.agents) {
       s.path_length += a.path_length;
       ++total_agents;
@@ -76,6 +79,7 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
   s.danger_rate_walls /= n;
   s.collisions /= n;
   s.mean_return /= n;
+  s.filtered_rate /= n;
   s.path_length /= std::max(1, total_agents);
   s.arrived_share = static_cast<double>(arrived_agents) / std::max(1, total_agents);
   if (arrived_agents > 0) {

@@ -50,6 +50,9 @@ struct EvaluationSummary {
   double not_arrived = 0.0;
   double near_misses = 0.0;
   double last_arrival_time = 0.0;    ///< mean over successful episodes, seconds
+  /// Mean of per-episode shares of agent-steps (before arrival) whose action
+  /// the safety filter changed; 0 with the filter off.
+  double filtered_rate = 0.0;
 };
 
 struct EvaluationResult {

@@ -10,6 +10,7 @@ add_library(mact_sim
   arena.cpp
   arena_batch.cpp
   go_to_goal.cpp
+  safety_filter.cpp
 )
 add_library(mact::sim ALIAS mact_sim)
 target_include_directories(mact_sim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -11,6 +11,7 @@
 #include "common/check.h"
 #include "common/sim/layout.h"
 #include "common/sim/reward.h"
+#include "common/sim/safety_filter.h"
 #include "common/sim/wheels.h"
 #include "common/util/rng.h"
 
@@ -171,6 +172,7 @@ struct Arena::Impl {
     std::fill(result.collisions.begin(), result.collisions.end(), 0);
     std::fill(result.arrived.begin(), result.arrived.end(), 0);
     step_count = 0;
+    filtered_steps = 0;
     done = false;
     any_truncated = false;
     reset_called = true;
@@ -184,6 +186,7 @@ struct Arena::Impl {
     MACT_CHECK(!done) << "Arena::step on a finished episode (reset first)";
     const double v_max = config.agents.v_max;
     const double axle = config.agents.axle_length;
+    if (config.safety_filter.enabled) actions = filter(actions);
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       b2Body* body = bodies[i];
       if (!active[i]) continue;  // Arrived agents are static bodies.
@@ -199,6 +202,21 @@ struct Arena::Impl {
                                      static_cast<float>(v * std::sin(angle) * kWorldScale)));
       body->SetAngularVelocity(static_cast<float>(omega));
     }
+  }
+
+  /// The safety filter's version of `actions` (in filtered_actions), from the
+  /// bodies' poses as Box2D holds them.
+  const float* filter(const float* actions) {
+    const std::size_t n = bodies.size();
+    filtered_actions.assign(actions, actions + 2 * n);
+    safety_robots.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const b2Vec2 p = bodies[i]->GetPosition();
+      safety_robots[i] = {p.x / kWorldScale, p.y / kWorldScale, bodies[i]->GetAngle(), active[i] != 0};
+    }
+    const SafetyScene scene{safety_robots, obstacles, config.arena.half_size, config.episode.dt};
+    filtered_steps += filter_actions(config, scene, filtered_actions.data());
+    return filtered_actions.data();
   }
 
   void advance() {
@@ -313,6 +331,11 @@ struct Arena::Impl {
   StepResult result;
   // The episode's cylinders: config.arena.obstacles, or the random draw.
   std::vector<Obstacle> obstacles;
+  // The safety filter's scratch (config.safety_filter.enabled) and its count of
+  // changed actions this episode.
+  std::vector<float> filtered_actions;
+  std::vector<SafetyRobot> safety_robots;
+  int filtered_steps = 0;
   StartLayout start_layout = StartLayout::kCircle;
   EpisodeRecorder recorder;
   std::uint64_t seed = 0;
@@ -346,7 +369,11 @@ bool Arena::done() const { return impl_->done; }
 bool Arena::truncated() const { return impl_->done && impl_->any_truncated; }
 int Arena::step_count() const { return impl_->step_count; }
 std::uint64_t Arena::seed() const { return impl_->seed; }
-EpisodeMetrics Arena::metrics() const { return impl_->recorder.metrics(); }
+EpisodeMetrics Arena::metrics() const {
+  EpisodeMetrics m = impl_->recorder.metrics();
+  m.filtered_steps = impl_->filtered_steps;
+  return m;
+}
 
 const AgentKinematics& Arena::agent_kinematics(int i) const {
   MACT_CHECK(i >= 0 && i < num_agents()) << "agent " << i;

@@ -67,6 +67,9 @@ struct EpisodeMetrics {
   double mean_extra_steps = 0.0;
   /// Mean over all agents of the per-agent return.
   double mean_return = 0.0;
+  /// Agent-steps whose action the safety filter changed (0 with it off; set
+  /// by Arena::metrics(), not by the recorder).
+  int filtered_steps = 0;
   std::vector<AgentMetrics> agents;
 };
 

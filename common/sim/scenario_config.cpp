@@ -234,6 +234,11 @@ void ScenarioConfig::validate() const {
   require_int_in_range("physics", "velocity_iterations", physics.velocity_iterations, 1, 50);
   require_int_in_range("physics", "position_iterations", physics.position_iterations, 1, 50);
 
+  // Safety filter.
+  require_in_range("safety_filter", "margin", safety_filter.margin, 0.0, 1.0);
+  require(safety_filter.gain > 0.0 && safety_filter.gain <= 1.0, "safety_filter", "gain", safety_filter.gain,
+          "in (0, 1]");
+
   // Starts, and the geometry that makes an episode well posed.
   require_positive("starts", "circle_radius", starts.circle_radius);
   require_in_range("starts", "angle_jitter", starts.angle_jitter, 0.0, std::numbers::pi);
@@ -416,6 +421,12 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   physics.read("velocity_iterations", config.physics.velocity_iterations);
   physics.read("position_iterations", config.physics.position_iterations);
   physics.finish();
+
+  FieldReader safety = root.child("safety_filter");
+  safety.read("enabled", config.safety_filter.enabled);
+  safety.read("margin", config.safety_filter.margin);
+  safety.read("gain", config.safety_filter.gain);
+  safety.finish();
 
   root.finish();
   try {

@@ -236,6 +236,19 @@ struct PhysicsConfig {
   int position_iterations = 2;
 };
 
+/// The safety filter (common/sim/safety_filter.h): the forward speed of every
+/// action is clamped so that no step brings a robot's centre within the danger
+/// distance + margin of another robot, a cylinder or a wall.
+struct SafetyFilterConfig {
+  /// Off by default: the policy's action is executed as it is.
+  bool enabled = false;
+  /// Metres kept beyond the danger distances, >= 0.
+  double margin = 0.005;
+  /// Share of the remaining gap (beyond the danger distance + margin) one step
+  /// may close, in (0, 1]; towards another moving robot each takes half of it.
+  double gain = 0.5;
+};
+
 struct ScenarioConfig {
   ArenaConfig arena;
   AgentConfig agents;
@@ -245,6 +258,7 @@ struct ScenarioConfig {
   RewardConfig reward;
   ObservationConfig observation;
   PhysicsConfig physics;
+  SafetyFilterConfig safety_filter;
 
   /// Largest yaw rate, radians per second: 2 v_max / axle_length.
   double omega_max() const { return 2.0 * agents.v_max / agents.axle_length; }

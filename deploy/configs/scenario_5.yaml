@@ -72,3 +72,9 @@ observation:                # hashed into the observation spec
 physics:
   velocity_iterations: 6    # Box2D velocity constraint iterations
   position_iterations: 2    # Box2D position constraint iterations
+
+safety_filter:              # common/sim/safety_filter.h; not in the paper, off by default
+  enabled: false            # true: every action's forward speed is clamped so that no step brings a
+                            # robot within its danger distance + margin of a robot, cylinder or wall
+  margin: 0.005             # m kept beyond the danger distances
+  gain: 0.5                 # share of the remaining gap one step may close (half each towards a moving robot)

@@ -125,10 +125,10 @@ TEST(EvaluationReportTest, NearMissesCountAgentsParkedNextToTheirGoal) {
   EXPECT_DOUBLE_EQ(rows[0].not_arrived, 2.0 / 3.0);
   EXPECT_DOUBLE_EQ(rows[0].near_misses, 1.0 / 3.0);
   EXPECT_NE(format_markdown(rows).find("| 0.67 (0.33) |"), std::string::npos) << format_markdown(rows);
-  // episodes.csv: the last column counts the near misses of each episode.
+  // episodes.csv: near misses of each episode, then the safety filter's changes (off: 0).
   const std::string episodes = format_episodes_csv(all);
-  EXPECT_NE(episodes.find(",near_misses\n"), std::string::npos);
-  EXPECT_NE(episodes.find(",0,0,0,1\n"), std::string::npos) << episodes;
+  EXPECT_NE(episodes.find(",near_misses,filtered_steps\n"), std::string::npos);
+  EXPECT_NE(episodes.find(",0,0,0,1,0\n"), std::string::npos) << episodes;
 }
 
 // Every row names the file that made it and its SHA-256: CSV (quoted when the
@@ -147,7 +147,7 @@ TEST(EvaluationReportTest, RowsNameThePolicyFileAndItsHash) {
   EXPECT_EQ(rows[1].policy_file, "runs/a,b/policy.bin");
   EXPECT_EQ(rows[1].policy_sha256, sha);
   const std::string csv = format_csv(rows);
-  EXPECT_NE(csv.find(",near_misses,policy_file,policy_sha256\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",near_misses,filtered_rate,policy_file,policy_sha256\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0,0,,\n"), std::string::npos) << csv;  // apf: no file, no hash
   EXPECT_NE(csv.find(",\"runs/a,b/policy.bin\"," + sha + "\n"), std::string::npos) << csv;
   const std::string json = format_json(rows);
@@ -158,10 +158,32 @@ TEST(EvaluationReportTest, RowsNameThePolicyFileAndItsHash) {
   const std::string markdown = format_markdown(rows);
   EXPECT_NE(markdown.find("| runs/a,b/policy.bin (sha256 cccccccccccc) |\n"), std::string::npos)
       << markdown;
-  EXPECT_NE(markdown.find("(0.00) | - |\n"), std::string::npos) << markdown;
+  EXPECT_NE(markdown.find("(0.00) | 0.0000 | - |\n"), std::string::npos) << markdown;
   EXPECT_NE(format_table(rows).find("policy mact_s1: runs/a,b/policy.bin sha256 " + sha + "\n"),
             std::string::npos)
       << format_table(rows);
+}
+
+// The safety filter's share: per episode, changed actions over the agent-steps
+// before arrival; the row holds the mean over episodes, every format prints it.
+TEST(EvaluationReportTest, FilteredRateIsTheMeanShareOfChangedActions) {
+  common::EpisodeMetrics a = episode(true, 1, 0.1, 1, 10);
+  a.agents[0].steps_before_arrival = 100;
+  a.filtered_steps = 10;
+  common::EpisodeMetrics b = episode(false, 1, 0.1, 1, 10);
+  b.agents[0].steps_before_arrival = 200;
+  b.filtered_steps = 100;
+  ScenarioEvaluation s;
+  s.scenario = "toy";
+  s.num_agents = 1;
+  s.policies.push_back(named("p", result({a, b})));
+  const std::vector<ScenarioEvaluation> all = {s};
+  const std::vector<ReportRow> rows = build_report(all);
+  EXPECT_DOUBLE_EQ(rows[0].filtered_rate, (0.1 + 0.5) / 2);
+  EXPECT_NE(format_markdown(rows).find("| 0.3000 | - |"), std::string::npos) << format_markdown(rows);
+  EXPECT_NE(format_csv(rows).find(",0.3,,"), std::string::npos) << format_csv(rows);
+  EXPECT_NE(format_json(rows).find("\"filtered_rate\": 0.3,"), std::string::npos) << format_json(rows);
+  EXPECT_NE(format_episodes_csv(all).find(",10\n"), std::string::npos) << format_episodes_csv(all);
 }
 
 TEST(MethodTableTest, MethodIsThePolicyNameWithoutItsSeedSuffix) {

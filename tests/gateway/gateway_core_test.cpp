@@ -148,6 +148,33 @@ TEST(GatewayCoreTest, StaleRobotStopsOthersGoOn) {
   EXPECT_DOUBLE_EQ(at_036[0].speeds.left, 0.14);
 }
 
+// With the lab scenario's safety_filter on, the policy's action goes through
+// the simulator's filter before the safety layer: robot 0 faces a cylinder
+// 4 mm beyond its danger distance + margin and may close half of that in one
+// control period; robots 1 and 2 have nothing ahead and drive at the policy's
+// speed. Off, robot 0 drives at it at full speed.
+TEST(GatewayCoreTest, SafetyFilterLimitsTheRobotThatWouldEnterDanger) {
+  GatewayConfig config = three_robots();
+  config.safety.max_wheel_acceleration = 1000.0;
+  const double d_min = config.scenario.danger.obstacle_danger_distance(0.10) + config.scenario.safety_filter.margin;
+  config.scenario.arena.obstacles = {{-0.5 + d_min + 0.004, 0.0, 0.10}};
+  for (const bool enabled : {false, true}) {
+    config.scenario.safety_filter.enabled = enabled;
+    GatewayCore core(config);
+    std::string why;
+    ASSERT_TRUE(core.set_policy(std::make_unique<ConstantPolicy>(1.0f, 0), 1, why)) << why;
+    feed(core, 0.0, 0.2, 0.0);
+    const std::vector<RobotCommand>& commands = core.step(0.2);
+    const double expected = enabled ? config.scenario.safety_filter.gain * 0.004 / config.period() : 0.14;
+    EXPECT_NEAR(commands[0].speeds.left, expected, 1e-6) << "filter " << enabled;
+    EXPECT_NEAR(commands[0].speeds.right, expected, 1e-6) << "filter " << enabled;
+    EXPECT_EQ(commands[0].reasons, kStopNone);
+    EXPECT_DOUBLE_EQ(commands[1].speeds.left, 0.14);
+    EXPECT_DOUBLE_EQ(commands[2].speeds.right, 0.14);
+    EXPECT_EQ(core.counters().actions_filtered, enabled ? 1u : 0u);
+  }
+}
+
 TEST(GatewayCoreTest, EStopStopsAllUntilEverySourceReleases) {
   GatewayConfig config = three_robots();
   GatewayCore core(config);

@@ -17,3 +17,5 @@ add_test(NAME sim_heldout_layouts_evaluate
     sh $<TARGET_FILE:mact_evaluate>
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sim_heldout_layouts_evaluate PROPERTIES LABELS integration TIMEOUT 60)
+mact_add_test(NAME sim_safety_filter_test SOURCES safety_filter_test.cpp
+  LIBS mact::sim LABEL unit TIMEOUT 60)
