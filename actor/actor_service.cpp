@@ -140,13 +140,16 @@ void ActorService::run() {
   bool learner_paused = false;
   auto pause_seen = Clock::now();
   mact::msg::LearnerStats learner_stats_msg;
-  auto learner_present = [&] {
+  auto learner_pausing = [&] {
     while (learner_stats_reader.take(learner_stats_msg)) {
       learner_paused = learner_stats_msg.inserts_waiting();
       pause_seen = Clock::now();
     }
     if (learner_paused && Clock::now() - pause_seen > std::chrono::seconds(2)) learner_paused = false;
-    return !learner_paused && policy_reader.matched_writers() > 0 && chunk_writer.matched_readers() > 0;
+    return learner_paused;
+  };
+  auto learner_present = [&] {
+    return !learner_pausing() && policy_reader.matched_writers() > 0 && chunk_writer.matched_readers() > 0;
   };
   auto flush = [&] {
     while (!pending.empty() && learner_present() && chunk_writer.write(pending.front())) {
@@ -232,7 +235,10 @@ void ActorService::run() {
     if (config_.max_env_steps > 0 && counters_.env_steps >= config_.max_env_steps) break;
     take_policy();  // between steps: a swap never happens mid-step
     flush();
-    if (pending.size() >= kMaxPendingChunks) {
+    // While the learner asks for a pause, step no further either (what would
+    // be stepped now would reach it only later, with a larger policy lag);
+    // the benchmark's synthetic chunks only stop at kMaxPendingChunks.
+    if (pending.size() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
       // Wait 1 ms (a slot frees as soon as the learner takes a chunk), but
       // wake at once for a new policy (hot swap latency).

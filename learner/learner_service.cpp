@@ -34,8 +34,8 @@ namespace mact::learner {
 namespace {
 
 // Chunks taken from DDS, not yet in the buffer: above the high-water mark
-// actors are asked to pause; at the maximum the learner stops taking.
-constexpr std::size_t kStagingHighWater = 256;
+// (service.staging_high_water) actors are asked to pause; at the maximum the
+// learner stops taking.
 constexpr std::size_t kStagingMax = 2048;
 
 constexpr char kLearnerMagic[8] = "MACTLRN";
@@ -332,8 +332,9 @@ void LearnerService::run() {
     while (!staging.empty() && limiter.can_insert()) ingest_front();
     const bool was_waiting = inserts_waiting;
     // Hysteresis: pause above the high-water mark, go on below half of it.
-    if (staging.size() > kStagingHighWater) inserts_waiting = true;
-    if (staging.size() < kStagingHighWater / 2) inserts_waiting = false;
+    const auto high_water = static_cast<std::size_t>(sc.staging_high_water);
+    if (staging.size() > high_water) inserts_waiting = true;
+    if (staging.size() < (high_water + 1) / 2) inserts_waiting = false;
     // Tell the actors at once when they must pause or may go on.
     if (inserts_waiting != was_waiting) publish_stats(Clock::now());
 

@@ -25,6 +25,11 @@ struct ServiceConfig {
   std::optional<std::uint64_t> max_policy_lag;
   /// learner: drift of updates from the target ratio tolerated, in updates, >= 1.
   double rate_error_buffer = 500.0;
+  /// learner: chunks taken from DDS but not yet in the buffer (held back by
+  /// the rate limiter) above which it asks the actors to pause, >= 1; they go
+  /// on below half of it. With the rest in flight it bounds the policy lag
+  /// (a chunk of 50 steps of 10-agent arenas is 5 env steps).
+  int staging_high_water = 256;
   double stats_period = 1.0;           ///< seconds between stats samples, > 0
   double beta_period = 1.0;            ///< discriminator: seconds between mact/beta samples, > 0
   /// discriminator: energy-model steps per second of wall time at most (> 0);

@@ -5,6 +5,10 @@ mact_add_test(NAME dds_profiles_test SOURCES dds_profiles_test.cpp
   LIBS mact::dds LABEL unit TIMEOUT 60)
 target_compile_definitions(dds_profiles_test PRIVATE MACT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+# Unit: the service: block of a training config.
+mact_add_test(NAME dds_service_config_test SOURCES service_config_test.cpp
+  LIBS mact::dds_messages LABEL unit TIMEOUT 60)
+
 # Integration: every IDL type written by one participant and read by another
 # over the default profile. Registered by hand (not mact_add_test) so that it
 # runs inside a private network namespace when permitted (see run_isolated.sh).
