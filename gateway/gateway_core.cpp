@@ -123,7 +123,7 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
       common::build_observation(spec_, input, obs_.row(static_cast<Eigen::Index>(a)).data());
     }
     policy_->act(obs_, actions_);
-    if (config_.scenario.safety_filter.enabled) filter_actions(acting);
+    if (config_.scenario.safety_filter.enabled) apply_safety_filter(acting);
   }
   std::size_t a = 0;
   for (int i = 0; i < n; ++i) {
@@ -158,7 +158,7 @@ const std::vector<RobotCommand>& GatewayCore::step(double now) {
   return commands_;
 }
 
-void GatewayCore::filter_actions(const std::vector<int>& acting) {
+void GatewayCore::apply_safety_filter(const std::vector<int>& acting) {
   // Every tracked robot is in the filter's scene; those that act this step
   // (fresh pose, not arrived) move, the others stand. actions_ keeps the
   // policy's actions (lab transitions record those, as the simulator's do).

@@ -110,7 +110,7 @@ class GatewayCore {
  private:
   /// The safety filter over the actions of `acting` (rows of actions_) into
   /// filtered_actions_ (index = neighbours_).
-  void filter_actions(const std::vector<int>& acting);
+  void apply_safety_filter(const std::vector<int>& acting);
 
   struct Robot {
     VelocityEstimator estimator;

@@ -51,9 +51,8 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
     s.collisions += e.collisions;
     s.mean_return += e.mean_return;
     int agent_steps = 0;
-    for (const auto& a : e.agents) agent_steps += a.steps_before_arrival;
-    if (agent_steps > 0) s.filtered_rate += static_cast<double>(e.filtered_steps) / agent_steps;
     for (const auto& a : e.agents) {
+      agent_steps += a.steps_before_arrival;
       s.path_length += a.path_length;
       ++total_agents;
       if (a.arrived) {
@@ -64,6 +63,7 @@ EvaluationSummary summarize(std::span<const common::EpisodeMetrics> episodes) {
         s.not_arrived += 1.0;
       }
     }
+    if (agent_steps > 0) s.filtered_rate += static_cast<double>(e.filtered_steps) / agent_steps;
     if (e.success) {
       ++successes;
       s.last_arrival_time += e.last_arrival_time;

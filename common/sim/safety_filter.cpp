@@ -51,23 +51,22 @@ int filter_actions(const ScenarioConfig& config, const SafetyScene& scene, float
     const double hx = std::cos(me.heading);
     const double hy = std::sin(me.heading);
     SpeedBounds bounds;
+    // A disc centred at (x, y) that must stay more than d_min from my centre,
+    // `share` of the gap mine to close.
+    const auto keep_from = [&](double x, double y, double d_min, double share) {
+      const double dx = x - me.x;
+      const double dy = y - me.y;
+      const double d = std::hypot(dx, dy);
+      if (d <= 0.0) return;  // coincident centres: no direction to keep
+      bounds.add(hx, hy, dx / d, dy / d, share * gain * (d - d_min), dt);
+    };
     for (std::size_t j = 0; j < n; ++j) {
       if (j == i) continue;
       const SafetyRobot& other = scene.robots[j];
-      const double dx = other.x - me.x;
-      const double dy = other.y - me.y;
-      const double d = std::hypot(dx, dy);
-      if (d <= 0.0) continue;  // coincident centres: no direction to keep
-      const double share = other.moving ? 0.5 : 1.0;
-      bounds.add(hx, hy, dx / d, dy / d, share * gain * (d - agent_min), dt);
+      keep_from(other.x, other.y, agent_min, other.moving ? 0.5 : 1.0);
     }
     for (const Obstacle& o : scene.obstacles) {
-      const double dx = o.x - me.x;
-      const double dy = o.y - me.y;
-      const double d = std::hypot(dx, dy);
-      if (d <= 0.0) continue;
-      const double d_min = config.danger.obstacle_danger_distance(o.radius) + margin;
-      bounds.add(hx, hy, dx / d, dy / d, gain * (d - d_min), dt);
+      keep_from(o.x, o.y, config.danger.obstacle_danger_distance(o.radius) + margin, 1.0);
     }
     bounds.add(hx, hy, 1.0, 0.0, gain * ((h - me.x) - wall_min), dt);
     bounds.add(hx, hy, -1.0, 0.0, gain * ((me.x + h) - wall_min), dt);

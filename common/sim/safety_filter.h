@@ -23,9 +23,7 @@
 ///   SafetyScene scene{robots, obstacles, half_size, dt};
 ///   const int changed = filter_actions(config, scene, actions);  // num_robots x 2, in place
 
-#include <cstdint>
 #include <span>
-#include <string>
 
 #include "common/sim/scenario_config.h"
 #include "common/sim/types.h"
