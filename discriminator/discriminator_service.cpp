@@ -71,6 +71,18 @@ DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
   return config;
 }
 
+void StepBudget::observe(std::uint64_t learner_updates) {
+  if (!started_) {
+    started_ = true;
+    first_ = learner_updates;
+  }
+  newest_ = std::max(newest_, learner_updates);
+}
+
+bool StepBudget::due(std::int64_t steps_taken) const {
+  return steps_taken >= 0 && static_cast<std::uint64_t>(steps_taken) * every_ < updates_seen();
+}
+
 DiscriminatorService::DiscriminatorService(const DiscriminatorServiceConfig& config) : config_(config) {
   config_.validate();
 }
@@ -102,7 +114,7 @@ void DiscriminatorService::run() {
   common::TransitionChunk chunk;
   mact::msg::LearnerStats stats_msg;
   mact::msg::Beta beta_msg;
-  std::uint64_t learner_updates = 0;
+  StepBudget budget(config_.discriminator_every);
   std::uint64_t undecodable = 0;
   const auto start = Clock::now();
   auto last_beta = start - std::chrono::hours(1);
@@ -126,12 +138,10 @@ void DiscriminatorService::run() {
       }
       buffer.add_chunk(chunk);
     }
-    while (stats_reader.take(stats_msg)) learner_updates = std::max(learner_updates, stats_msg.updates());
+    while (stats_reader.take(stats_msg)) budget.observe(stats_msg.updates());
     bool stepped = false;
     if (config_.adapt_beta && buffer.size() >= config_.learning_starts && buffer.num_pairs() > 0 &&
-        static_cast<std::uint64_t>(core.steps()) * static_cast<std::uint64_t>(config_.discriminator_every) <
-            learner_updates &&
-        now - last_step >= min_step_interval) {
+        budget.due(core.steps()) && now - last_step >= min_step_interval) {
       core.step(buffer, rng);
       last_step = now;
       stepped = true;
@@ -148,9 +158,9 @@ void DiscriminatorService::run() {
     }
     if (taken == 0 && !stepped) chunk_reader.wait_for_data(std::chrono::milliseconds(2));
   }
-  spdlog::info("discriminator: stopped after {} steps, {} betas published (beta {:.4f}, energy {:.3e}), buffer {}, "
-               "{} undecodable chunks, {} gaps",
-               core.steps(), published_, core.beta(), core.last_energy(), buffer.size(), undecodable,
+  spdlog::info("discriminator: stopped after {} steps for {} learner updates, {} betas published (beta {:.4f}, "
+               "energy {:.3e}), buffer {}, {} undecodable chunks, {} gaps",
+               core.steps(), budget.updates_seen(), published_, core.beta(), core.last_energy(), buffer.size(), undecodable,
                buffer.counters().gaps);
 }
 

@@ -5,8 +5,8 @@
 /// only if it dies: until its 3 s lease ends), the
 /// DiscriminatorCore stepped once per `discriminator_every` learner updates
 /// (read from mact/learner_stats, as the in-process trainer does it, at most
-/// service.discriminator_steps_per_second), and beta published on mact/beta
-/// every service.beta_period seconds (reliable, transient-local).
+/// service.discriminator_steps_per_second; StepBudget), and beta published on
+/// mact/beta every service.beta_period seconds (reliable, transient-local).
 
 #include <atomic>
 #include <cstdint>
@@ -39,6 +39,29 @@ struct DiscriminatorServiceConfig {
 /// sac.batch_size, mixup.initial_beta/adapt_beta, energy_model, beta_solver,
 /// service); unknown keys throw ConfigError naming them.
 DiscriminatorServiceConfig load_discriminator_config(const std::string& path);
+
+/// The discriminator's share of the learner's updates: one step per `every`
+/// updates counted from the first update count it hears of, as the in-process
+/// trainer's discriminator steps once per `every` updates of its own run. A
+/// stage that starts from a checkpoint (its learner already counts the earlier
+/// stages' updates) or a discriminator restarted mid-run starts at zero
+/// instead of catching up on updates it never saw.
+class StepBudget {
+ public:
+  explicit StepBudget(int every) : every_(static_cast<std::uint64_t>(every)) {}
+  /// A learner's update count (mact/learner_stats; the newest counts).
+  void observe(std::uint64_t learner_updates);
+  /// Another step is due after `steps_taken` steps.
+  bool due(std::int64_t steps_taken) const;
+  /// Learner updates since the first count observed (0 before any).
+  std::uint64_t updates_seen() const { return started_ ? newest_ - first_ : 0; }
+
+ private:
+  std::uint64_t every_;
+  bool started_ = false;
+  std::uint64_t first_ = 0;
+  std::uint64_t newest_ = 0;
+};
 
 class DiscriminatorService {
  public:
