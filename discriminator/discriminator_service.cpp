@@ -160,8 +160,8 @@ void DiscriminatorService::run() {
   }
   spdlog::info("discriminator: stopped after {} steps for {} learner updates, {} betas published (beta {:.4f}, "
                "energy {:.3e}), buffer {}, {} undecodable chunks, {} gaps",
-               core.steps(), budget.updates_seen(), published_, core.beta(), core.last_energy(), buffer.size(), undecodable,
-               buffer.counters().gaps);
+               core.steps(), budget.updates_seen(), published_, core.beta(), core.last_energy(), buffer.size(),
+               undecodable, buffer.counters().gaps);
 }
 
 }  // namespace mact::discriminator
