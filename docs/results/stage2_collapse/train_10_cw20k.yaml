@@ -1,41 +1,20 @@
-# MACT's measured recipe on 10 agents, the default of mact_train, mact_launch
-# (deploy/configs/cluster_10.yaml) and the README's first command
-# (docs/RESULTS.md, summary and section 14). Two stages on the reference
-# configuration (reference_10.yaml, the paper's single stage), run one after
-# another by one command, each from the previous one's checkpoint:
-#   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
-#   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml        (the same, as a local cluster)
-# 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
-# 2. 150k env steps with a contact cost before collisions, arrival ending the
-#    agent's episode (stop mode, as in evaluation).
-# Both stages tune beta under an absolute tolerance that binds on this energy
-# scale (M = 2e-5, then 3e-6, as Table 1's recipe; the relative tolerance,
-# beta_solver.relative_tolerance, did not reproduce them at 0.5, and at 0.3
-# came close on 3 seeds with more danger: docs/RESULTS.md section 14b).
-# The stages are Table 1's recipe with the slot guard in both (section 10b),
-# shortened from 600k + 300k env steps (experiments/recipe_10.yaml). Each stage is an overlay on
-# this file without `stages` (learner/training_stages.h); stage k writes
-# <output_dir>/<k>_<name>/, <output_dir>/curve.csv continues across the stages
-# (a `stage` column) and gets the last stage's policy.bin and checkpoint.bin.
-# After a Ctrl-C, --from-stage NAME reruns the stages from NAME on.
-base: deploy/configs/reference_10.yaml
-output_dir: runs/train_10
+# Probe (docs/RESULTS.md section 20): deploy/configs/train_10.yaml with the
+# critics alone for the second stage's first 20,000 updates.
+# A `stages` list replaces the base's whole list, so both stages are written
+# out; only the line marked PROBE differs from train_10.yaml.
+# Needs a build with critic_warmup.patch (the key critic_warmup_updates).
+base: deploy/configs/train_10.yaml
+output_dir: runs/probes/train_10_cw20k
 stages:
-  - name: stage1                # the paper's reward, continue mode
+  - name: stage1
     env_steps: 300000
-    mixup:
-      max_slot_jump: 0.25       # mix only pairs whose neighbour/obstacle slots hold the same objects
-    beta_solver:
-      tolerance: 2.0e-5         # M that binds on this energy scale (the reference 0.1 never does)
-      learning_rate: 50.0       # learning_rate * M = 1e-3, the reference's relative step
-  - name: stage2                # contact cost, stop mode, from stage1's checkpoint
+    mixup: {max_slot_jump: 0.25}
+    beta_solver: {tolerance: 2.0e-5, learning_rate: 50.0}
+  - name: stage2
     scenario: deploy/configs/experiments/scenario_10_stage2.yaml
     train_arrival_mode: stop
     env_steps: 150000
     warmup_env_steps: 0
-    critic_warmup_updates: 20000
-    mixup:
-      max_slot_jump: 0.25
-    beta_solver:
-      tolerance: 3.0e-6
-      learning_rate: 300.0
+    critic_warmup_updates: 20000   # PROBE (critic_warmup.patch)
+    mixup: {max_slot_jump: 0.25}
+    beta_solver: {tolerance: 3.0e-6, learning_rate: 300.0}
