@@ -160,6 +160,7 @@ void LearnerService::run() {
   core.set_policy_version(state.policy_version);
 
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, 1, config_.progress_seconds, resume);
+  run.start_counts(state.env_steps, core.updates());
   common::GaussianMeanPolicy eval_policy(core.sac().policy(), to_string(config_.algorithm));
 
   dds::Participant participant(sc.domain);

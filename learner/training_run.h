@@ -50,8 +50,17 @@ class TrainingRun {
   /// gets seed derive_seed(derive_seed(seed, 100 + a), k).
   void reset_finished(common::ArenaBatch& arenas);
 
+  /// The env-step and update counts this run starts from (a resumed learner,
+  /// or one whose checkpoint holds an earlier stage's updates), so that the
+  /// first progress rates count only this run's work. Default 0 and 0.
+  void start_counts(std::int64_t env_steps, std::int64_t updates) {
+    last_progress_steps_ = env_steps;
+    last_progress_updates_ = updates;
+  }
+
   /// True at most once per progress interval; then `steps_per_second` and
-  /// `updates_per_second` are the rates since the previous time it was true.
+  /// `updates_per_second` are the rates since the previous time it was true
+  /// (the first time: since construction and start_counts()).
   bool progress_due(std::int64_t env_steps, std::int64_t updates, double& steps_per_second,
                     double& updates_per_second);
 
