@@ -1,13 +1,14 @@
 # MACT's measured recipe on 10 agents, the default of mact_train, mact_launch
 # (deploy/configs/cluster_10.yaml) and the README's first command
-# (docs/RESULTS.md, summary and section 14). Two stages on the reference
+# (docs/RESULTS.md, summary and sections 14, 21). Two stages on the reference
 # configuration (reference_10.yaml, the paper's single stage), run one after
 # another by one command, each from the previous one's checkpoint:
 #   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml        (the same, as a local cluster)
 # 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
 # 2. 150k env steps with a contact cost before collisions, arrival ending the
-#    agent's episode (stop mode, as in evaluation).
+#    agent's episode (stop mode, as in evaluation), the actor at a sixth of
+#    stage 1's learning rate.
 # Both stages tune beta under an absolute tolerance that binds on this energy
 # scale (M = 2e-5, then 3e-6, as Table 1's recipe; the relative tolerance,
 # beta_solver.relative_tolerance, did not reproduce them at 0.5, and at 0.3
@@ -38,3 +39,6 @@ stages:
     beta_solver:
       tolerance: 3.0e-6
       learning_rate: 300.0
+    sac:
+      actor_learning_rate: 5.0e-5  # a sixth of stage 1's: the policy follows the critic as it learns the
+                                   # new reward instead of collapsing first (docs/RESULTS.md section 21)

@@ -4,7 +4,8 @@
 # second on 5 agents:
 #   build/learner/mact_train -c deploy/configs/train_5.yaml -s 1 -o runs/train_5_s1
 # 1. 300k env steps of the paper's reward on 10 agents (continue mode), slot guard;
-# 2. 150k env steps on 5 agents with a contact cost, stop mode.
+# 2. 150k env steps on 5 agents with a contact cost, stop mode, the actor at
+#    a sixth of stage 1's learning rate.
 # Both stages tune beta as train_10.yaml's (M = 2e-5, then 3e-6). Stage
 # layout, curves and --from-stage as in train_10.yaml.
 base: deploy/configs/reference_5.yaml
@@ -28,3 +29,5 @@ stages:
     beta_solver:
       tolerance: 3.0e-6
       learning_rate: 300.0
+    sac:
+      actor_learning_rate: 5.0e-5  # as train_10.yaml's second stage (docs/RESULTS.md section 21)
