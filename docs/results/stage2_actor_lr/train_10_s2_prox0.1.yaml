@@ -1,0 +1,19 @@
+# Probe (docs/RESULTS.md section 21): deploy/configs/train_10.yaml with
+# the second stage's actor at 3e-4 and a proximity cost of -0.1.
+# A `stages` list replaces the base's whole list, so both stages are written
+# out; only the lines marked PROBE differ from train_10.yaml.
+base: deploy/configs/train_10.yaml
+output_dir: runs/probes/train_10_s2_prox0.1
+stages:
+  - name: stage1
+    env_steps: 300000
+    mixup: {max_slot_jump: 0.25}
+    beta_solver: {tolerance: 2.0e-5, learning_rate: 50.0}
+  - name: stage2
+    scenario: deploy/configs/experiments/scenario_10_stage2_proximity_0.1.yaml   # PROBE (default scenario_10_stage2.yaml)
+    train_arrival_mode: stop
+    env_steps: 150000
+    warmup_env_steps: 0
+    mixup: {max_slot_jump: 0.25}
+    beta_solver: {tolerance: 3.0e-6, learning_rate: 300.0}
+    sac: {actor_learning_rate: 3.0e-4}   # PROBE: 3e-4 (default 5e-5)
