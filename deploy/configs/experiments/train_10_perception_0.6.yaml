@@ -25,3 +25,5 @@ stages:                       # a list replaces the base's: both stages restated
     beta_solver:
       tolerance: 3.0e-6
       learning_rate: 300.0
+    sac:
+      actor_learning_rate: 5.0e-5  # as train_10.yaml's second stage (since RESULTS 21; section 17c's runs had 3e-4, the default then)

@@ -26,3 +26,5 @@ stages:
       max_slot_jump: 0.25
     beta_solver:
       relative_tolerance: 0.3     # EXPERIMENT
+    sac:
+      actor_learning_rate: 5.0e-5  # as train_5.yaml's second stage (since RESULTS 21; section 14b/15b's runs had 3e-4, the default then)
