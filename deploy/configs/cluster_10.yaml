@@ -3,13 +3,16 @@
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml
 # Keys and behaviour: docs/CLUSTER.md, "Launcher". Paths are relative to the
 # folder mact_launch runs in. The processes read the training YAML (their own
-# default); point a role at its own file when it has one.
+# default); point a role at its own file when it has one. They read
+# train_10_cluster.yaml: mact_train's recipe (train_10.yaml) with the first
+# stage's actor at 1e-4, what the service's policy lag needs (docs/RESULTS.md
+# section 22).
 bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
 output_dir: runs/cluster_10
 domain: 0
-learner: {config: deploy/configs/train_10.yaml}
-discriminator: {config: deploy/configs/train_10.yaml, enabled: true}
-# Two actors of 2 arenas each: the 4 arenas of train_10.yaml's num_arenas, as the
+learner: {config: deploy/configs/train_10_cluster.yaml}
+discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true}
+# Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
 # in-process trainer steps them (so the two train on the same data shape).
-actors: {count: 2, config: deploy/configs/train_10.yaml, extra_args: [--arenas, '2']}
+actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}
 restart: {policy: on_failure, max_restarts: 3}

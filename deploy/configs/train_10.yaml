@@ -1,10 +1,11 @@
-# MACT's measured recipe on 10 agents, the default of mact_train, mact_launch
-# (deploy/configs/cluster_10.yaml) and the README's first command
-# (docs/RESULTS.md, summary and sections 14, 21). Two stages on the reference
+# MACT's measured recipe on 10 agents, the default of mact_train
+# (docs/RESULTS.md, summary and sections 14, 21, 22). Two stages on the reference
 # configuration (reference_10.yaml, the paper's single stage), run one after
 # another by one command, each from the previous one's checkpoint:
 #   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
-#   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml        (the same, as a local cluster)
+# The local cluster (mact_launch -c deploy/configs/cluster_10.yaml, the README's
+# first command) runs train_10_cluster.yaml: this recipe with the first stage's
+# actor at 1e-4, what the service's policy lag needs (RESULTS section 22).
 # 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
 # 2. 150k env steps with a contact cost before collisions, arrival ending the
 #    agent's episode (stop mode, as in evaluation), the actor at a sixth of

@@ -161,6 +161,10 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(plans[0].spec.argv[0], "build/learner/mact_learner");
   EXPECT_EQ(plans[3].spec.log_path, "runs/cluster_10/logs/actor_2.log");
+  // Every process reads the cluster's recipe (docs/RESULTS.md section 22).
+  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
+    EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
+  }
 }
 
 }  // namespace

@@ -205,6 +205,27 @@ TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
   }
 }
 
+// The cluster's recipe (train_10_cluster.yaml, what cluster_10.yaml's processes
+// read) is train_10.yaml's with the first stage's actor at 1e-4 and nothing
+// else (docs/RESULTS.md section 22).
+TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithASlowerFirstStageActor) {
+  const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
+  const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
+  ASSERT_EQ(cluster.stages.size(), 2u);
+  std::vector<std::string> differences;
+  compare_trees(cluster.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
+                differences);
+  ASSERT_EQ(differences.size(), 1u) << ::testing::PrintToString(differences);
+  EXPECT_NE(differences[0].find("actor_learning_rate"), std::string::npos) << differences[0];
+  EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 1.0e-4f);
+  EXPECT_EQ(ten.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
+  differences.clear();
+  compare_trees(cluster.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
+                differences);
+  EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+  EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
+}
+
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.
 TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
   for (const std::string n : {"10", "5"}) {
@@ -220,6 +241,8 @@ TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
     EXPECT_EQ(second.beta_solver.tolerance, 3.0e-6f);
     EXPECT_EQ(first.beta_solver.learning_rate, 50.0f);
     EXPECT_EQ(second.beta_solver.learning_rate, 300.0f);
+    EXPECT_EQ(first.sac.actor_learning_rate, 3.0e-4f) << n;
+    EXPECT_EQ(second.sac.actor_learning_rate, 5.0e-5f) << n;
     for (const TrainerConfig* c : {&first, &second}) {
       EXPECT_FALSE(c->beta_solver.relative()) << n;
       ASSERT_TRUE(c->mixup.max_slot_jump) << n;
