@@ -6,8 +6,10 @@
 # updates) older than the learner's, and at 3e-4 the first stage kept
 # oscillating (success 5-100% from one evaluation to the next, 4-11% danger at
 # its end; 5 of 14 runs of the README's command ended inside issue 12's target);
-# at 1e-4 it settles. In one process (no lag) 1e-4 learns too slowly
-# (one of two seeds failed), so train_10.yaml, mact_train's recipe, keeps 3e-4.
+# at 1e-4 it settles more often (2.9-4.8% danger at its end on five of seven
+# runs; four of six runs inside the target), not always. In one process (no
+# lag) 1e-4 is worse (one of two seeds failed), so train_10.yaml, mact_train's
+# recipe, keeps 3e-4.
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
 # A stage list replaces the base's whole list, so both stages are restated;
 # they differ from train_10.yaml's only in the line marked so.
