@@ -7,7 +7,7 @@
 # oscillating (success 5-100% from one evaluation to the next, 4-11% danger at
 # its end; 5 of 14 runs of the README's command ended inside issue 12's target);
 # at 1e-4 it settles more often (2.9-4.8% danger at its end on five of seven
-# runs; four of six runs inside the target), not always. In one process (no
+# runs; four of seven runs inside the target), not always. In one process (no
 # lag) 1e-4 is worse (one of two seeds failed), so train_10.yaml, mact_train's
 # recipe, keeps 3e-4.
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
