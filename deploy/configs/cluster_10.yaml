@@ -3,10 +3,9 @@
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml
 # Keys and behaviour: docs/CLUSTER.md, "Launcher". Paths are relative to the
 # folder mact_launch runs in. The processes read the training YAML (their own
-# default); point a role at its own file when it has one. They read
-# train_10_cluster.yaml: mact_train's recipe (train_10.yaml) with the first
-# stage's actor at 1e-4, what the service's policy lag needs (docs/RESULTS.md
-# section 22).
+# default); point a role at its own file when it has one. They read the
+# cluster's recipe, train_10_cluster.yaml (its header says how and why it
+# differs from train_10.yaml).
 bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
 output_dir: runs/cluster_10
 domain: 0

@@ -4,8 +4,7 @@
 # another by one command, each from the previous one's checkpoint:
 #   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
 # The local cluster (mact_launch -c deploy/configs/cluster_10.yaml, the README's
-# first command) runs train_10_cluster.yaml: this recipe with the first stage's
-# actor at 1e-4, what the service's policy lag needs (RESULTS section 22).
+# first command) runs train_10_cluster.yaml, this recipe with one change.
 # 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
 # 2. 150k env steps with a contact cost before collisions, arrival ending the
 #    agent's episode (stop mode, as in evaluation), the actor at a sixth of

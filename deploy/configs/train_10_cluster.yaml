@@ -3,13 +3,10 @@
 # actors here). It is train_10.yaml's recipe with one change, the first stage's
 # actor at 1e-4 instead of 3e-4 (docs/RESULTS.md section 22):
 # on the cluster the actors act with a policy some 35 versions (about 1,700
-# updates) older than the learner's, and at 3e-4 the first stage kept
-# oscillating (success 5-100% from one evaluation to the next, 4-11% danger at
-# its end; 5 of 14 runs of the README's command ended inside issue 12's target);
-# at 1e-4 it settles more often (2.9-4.8% danger at its end on five of seven
-# runs; four of seven runs inside the target), not always. In one process (no
-# lag) 1e-4 is worse (one of two seeds failed), so train_10.yaml, mact_train's
-# recipe, keeps 3e-4.
+# updates) older than the learner's, and at 3e-4 the first stage oscillates and
+# often ends with much more contact than in one process; at 1e-4 it settles
+# more often, not always. In one process (no lag) 1e-4 is worse, so
+# train_10.yaml, mact_train's recipe, keeps 3e-4. Runs and figures: RESULTS 22.
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
 # A stage list replaces the base's whole list, so both stages are restated;
 # they differ from train_10.yaml's only in the line marked so.

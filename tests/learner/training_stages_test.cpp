@@ -57,6 +57,15 @@ void compare_trees(const YAML::Node& a, const YAML::Node& b, const std::string& 
   }
 }
 
+// Where stage k of two staged configs differs, leaving out the paths that
+// follow each config's own folder (output_dir, init_checkpoint).
+std::vector<std::string> stage_differences(const StagedTrainingPlan& a, const StagedTrainingPlan& b, std::size_t k) {
+  std::vector<std::string> differences;
+  compare_trees(a.stages[k].effective, b.stages[k].effective, a.stages[k].name, {"output_dir", "init_checkpoint"},
+                differences);
+  return differences;
+}
+
 TEST(TrainingStagesTest, RecipeTenStagesAreTheTwoMeasuredConfigs) {
   const StagedTrainingPlan plan = load_training_stages("deploy/configs/experiments/recipe_10.yaml");
   ASSERT_EQ(plan.stages.size(), 2u);
@@ -194,14 +203,10 @@ TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
   for (const auto& [ten_file, five_file] : pairs) {
     const StagedTrainingPlan ten = load_training_stages(ten_file);
     const StagedTrainingPlan five = load_training_stages(five_file);
-    std::vector<std::string> differences;
-    compare_trees(five.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
-                  differences);
-    EXPECT_TRUE(differences.empty()) << five_file << ": " << ::testing::PrintToString(differences);
-    differences.clear();
-    compare_trees(five.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
-                  differences);
-    EXPECT_EQ(differences.size(), 1u) << five_file << ": " << ::testing::PrintToString(differences);  // the scenario
+    const std::vector<std::string> first = stage_differences(five, ten, 0);
+    EXPECT_TRUE(first.empty()) << five_file << ": " << ::testing::PrintToString(first);
+    const std::vector<std::string> second = stage_differences(five, ten, 1);
+    EXPECT_EQ(second.size(), 1u) << five_file << ": " << ::testing::PrintToString(second);  // the scenario
   }
 }
 
@@ -212,17 +217,13 @@ TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithASlowerFirstStageAc
   const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
   const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
   ASSERT_EQ(cluster.stages.size(), 2u);
-  std::vector<std::string> differences;
-  compare_trees(cluster.stages[0].effective, ten.stages[0].effective, "stage1", {"output_dir", "init_checkpoint"},
-                differences);
-  ASSERT_EQ(differences.size(), 1u) << ::testing::PrintToString(differences);
-  EXPECT_NE(differences[0].find("actor_learning_rate"), std::string::npos) << differences[0];
+  const std::vector<std::string> first = stage_differences(cluster, ten, 0);
+  ASSERT_EQ(first.size(), 1u) << ::testing::PrintToString(first);
+  EXPECT_NE(first[0].find("actor_learning_rate"), std::string::npos) << first[0];
   EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 1.0e-4f);
   EXPECT_EQ(ten.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
-  differences.clear();
-  compare_trees(cluster.stages[1].effective, ten.stages[1].effective, "stage2", {"output_dir", "init_checkpoint"},
-                differences);
-  EXPECT_TRUE(differences.empty()) << ::testing::PrintToString(differences);
+  const std::vector<std::string> second = stage_differences(cluster, ten, 1);
+  EXPECT_TRUE(second.empty()) << ::testing::PrintToString(second);
   EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
 }
 
