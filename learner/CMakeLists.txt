@@ -16,6 +16,8 @@ add_library(mact_local_trainer
   local_trainer.cpp
   training_run.cpp
   learning_curve.cpp
+  # which policy a run ships (validation seeds)
+  policy_selector.cpp
   # PPO with parameter sharing (baseline of the paper's Table 1): update + in-process
   # trainer (algorithm: ppo); here because a staged config's stages run either trainer
   ppo.cpp

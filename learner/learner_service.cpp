@@ -26,6 +26,7 @@
 #include "idl/transitionsPubSubTypes.h"
 #include "learner/env_step_counter.h"
 #include "learner/learner_core.h"
+#include "learner/policy_selector.h"
 #include "learner/rate_limiter.h"
 #include "learner/training_run.h"
 
@@ -162,6 +163,7 @@ void LearnerService::run() {
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, 1, config_.progress_seconds, resume);
   run.start_counts(state.env_steps, core.updates());
   common::GaussianMeanPolicy eval_policy(core.sac().policy(), to_string(config_.algorithm));
+  PolicySelector selector(config_.select_policy, config_.output_dir, resume);
 
   dds::Participant participant(sc.domain);
   dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(
@@ -214,7 +216,10 @@ void LearnerService::run() {
     p.beta = config_.algorithm == Algorithm::kMact ? core.beta() : 0.0;
     p.energy = last_energy;
     p.alpha = core.sac().alpha();
-    run.record(p, fmt::format("beta {:.3f}  lag {:.1f}", p.beta, core.mean_policy_lag()), {});
+    const SelectionCandidate c =
+        selector.consider(config_.scenario, eval_policy, core.sac().policy(), state.env_steps, core.updates());
+    run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", p.beta, core.mean_policy_lag(),
+                              PolicySelector::describe(c)), {});
   };
   auto publish_stats = [&](Clock::time_point now) {
     const double dt = std::chrono::duration<double>(now - last_stats).count();
@@ -388,7 +393,7 @@ void LearnerService::run() {
   if (last_eval_env_steps != state.env_steps) evaluate_now();
   publish_policy();
   checkpoint();
-  core.sac().policy().save(config_.output_dir + "/policy.bin");
+  selector.write_final(core.sac().policy());
   core.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
   publish_stats(Clock::now());
   policy_writer.wait_for_acknowledgments(std::chrono::seconds(1));

@@ -19,6 +19,7 @@
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
 #include "learner/learner_core.h"
+#include "learner/policy_selector.h"
 #include "learner/training_run.h"
 
 namespace mact::learner {
@@ -43,6 +44,7 @@ void TrainerConfig::validate() const {
   mixup.validate();
   energy.validate();
   beta_solver.validate();
+  select_policy.validate();
   service.validate();
 }
 
@@ -116,6 +118,7 @@ TrainerConfig read_trainer_config(const YAML::Node& root, const std::string& pat
   mixup.finish();
 
   common::read_discriminator_sections(reader, config.energy, config.beta_solver);
+  read_policy_selection(reader, config.select_policy);
 
   config.service = common::dds::read_service_config(reader);
   reader.finish();
@@ -195,6 +198,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, num_arenas,
                   config_.progress_seconds);
   common::GaussianMeanPolicy eval_policy(learner.sac().policy(), to_string(config_.algorithm));
+  PolicySelector selector(config_.select_policy, config_.output_dir);
 
   std::int64_t env_steps = 0;
   std::int64_t next_eval = 0;
@@ -205,7 +209,9 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     p.beta = config_.algorithm == Algorithm::kMact ? learner.beta() : 0.0;
     p.energy = m.discriminator.last_energy();
     p.alpha = learner.sac().alpha();
-    run.record(p, fmt::format("beta {:.3f}", p.beta), on_point);
+    const SelectionCandidate c =
+        selector.consider(config_.scenario, eval_policy, learner.sac().policy(), env_steps, m.updates);
+    run.record(p, fmt::format("beta {:.3f}{}", p.beta, PolicySelector::describe(c)), on_point);
   };
 
   spdlog::info("training {} on {} agents x {} arenas, obs dim {}, budget {} env steps, seed {}",
@@ -260,7 +266,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     }
   }
   evaluate_now();
-  learner.sac().policy().save(config_.output_dir + "/policy.bin");
+  selector.write_final(learner.sac().policy());
   learner.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
   spdlog::info("done: {} env steps, {} updates, {:.0f} s; wrote {}/curve.csv, policy.bin, checkpoint.bin",
                env_steps, m.updates, run.seconds(), config_.output_dir);

@@ -21,6 +21,7 @@
 #include "common/sim/scenario_config.h"
 #include "learner/learner_core.h"
 #include "learner/learning_curve.h"
+#include "learner/policy_selector.h"
 #include "learner/sac.h"
 
 namespace mact::learner {
@@ -77,6 +78,9 @@ struct TrainerConfig {
   common::MixupConfig mixup;
   common::EnergyModelConfig energy;
   common::BetaSolverConfig beta_solver;
+  /// Which policy the run ships as policy.bin (learner/policy_selector.h):
+  /// off by default (the last); the shipped recipes choose on validation seeds.
+  PolicySelectionConfig select_policy;
   /// The distributed service's settings (mact_actor, mact_learner,
   /// mact_discriminator); the in-process trainer ignores them.
   common::dds::ServiceConfig service;

@@ -113,7 +113,10 @@ int run_stages(const std::string& config_path, const Overrides& o, const std::st
 int main(int argc, char** argv) {
   CLI::App app{"mact_train: train SAC, MACT (SAC + continuous transitions) or PPO in one process.\n"
                "A config with algorithm: ppo (deploy/configs/train_ppo_*.yaml) runs the PPO\n"
-               "trainer. Writes curve.csv, policy.bin and checkpoint.bin into the output folder.\n"
+               "trainer. Writes curve.csv, policy.bin and checkpoint.bin into the output folder\n"
+               "(with select_policy on, as in the shipped recipes, policy.bin is the policy that\n"
+               "scored best on the validation seeds, policy_last.bin the last, selection.csv\n"
+               "the candidates; checkpoint.bin is always the last state).\n"
                "A config with stages: (learner/training_stages.h; SAC/MACT or PPO stages) runs\n"
                "them one after another, each from the previous one's checkpoint, into\n"
                "<out>/<k>_<name>/; the overrides below then apply to every stage\n"

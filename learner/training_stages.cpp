@@ -254,8 +254,7 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
   fs::create_directories(plan_.output_dir);
   // The run's folder holds a final policy only once every stage has finished.
   std::error_code ignored;
-  fs::remove(plan_.output_dir + "/policy.bin", ignored);
-  fs::remove(plan_.output_dir + "/checkpoint.bin", ignored);
+  remove_final_files(plan_.output_dir);
   CurveWriter curve(plan_.output_dir + "/curve.csv", false, true);
 
   StageCurveOffsets offsets;
@@ -303,15 +302,28 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
   result.completed =
       result.last_stage == num_stages - 1 && result.last_stage_env_steps >= final_stage.config.env_steps;
   if (result.completed) {
-    fs::copy_file(final_stage.dir + "/policy.bin", plan_.output_dir + "/policy.bin",
-                  fs::copy_options::overwrite_existing);
-    fs::copy_file(final_stage.dir + "/checkpoint.bin", plan_.output_dir + "/checkpoint.bin",
-                  fs::copy_options::overwrite_existing);
-    spdlog::info("all {} stages done: {} env steps; wrote {}/curve.csv and copied stage '{}''s policy.bin, "
-                 "checkpoint.bin there",
-                 num_stages, offsets.env_steps, plan_.output_dir, final_stage.name);
+    const std::string copied = copy_final_files(final_stage.dir, plan_.output_dir);
+    spdlog::info("all {} stages done: {} env steps; wrote {}/curve.csv and copied stage '{}''s {} there",
+                 num_stages, offsets.env_steps, plan_.output_dir, final_stage.name, copied);
   }
   return result;
+}
+
+void remove_final_files(const std::string& output_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ignored;
+  for (const char* file : {"/policy.bin", "/policy_last.bin", "/checkpoint.bin"}) fs::remove(output_dir + file, ignored);
+}
+
+std::string copy_final_files(const std::string& stage_dir, const std::string& output_dir) {
+  namespace fs = std::filesystem;
+  fs::copy_file(stage_dir + "/policy.bin", output_dir + "/policy.bin", fs::copy_options::overwrite_existing);
+  fs::copy_file(stage_dir + "/checkpoint.bin", output_dir + "/checkpoint.bin", fs::copy_options::overwrite_existing);
+  // With policy selection on (learner/policy_selector.h) policy.bin is the
+  // chosen policy and policy_last.bin the last.
+  if (!fs::exists(stage_dir + "/policy_last.bin")) return "policy.bin, checkpoint.bin";
+  fs::copy_file(stage_dir + "/policy_last.bin", output_dir + "/policy_last.bin", fs::copy_options::overwrite_existing);
+  return "policy.bin (chosen on the validation seeds), policy_last.bin, checkpoint.bin";
 }
 
 }  // namespace mact::learner

@@ -82,6 +82,14 @@ struct StagedTrainingPlan {
   bool runs_ppo() const { return !stages.empty() && stages.front().ppo.has_value(); }
 };
 
+/// A staged run's folder holds a final policy only once every stage has
+/// finished: remove_final_files deletes policy.bin, policy_last.bin and
+/// checkpoint.bin there before the run starts; copy_final_files copies them
+/// from the last stage's folder (policy_last.bin when the stage chose its
+/// policy.bin, learner/policy_selector.h) and says what it copied.
+void remove_final_files(const std::string& output_dir);
+std::string copy_final_files(const std::string& stage_dir, const std::string& output_dir);
+
 /// True when the config file (after its `base:` chain) holds a `stages` key.
 bool config_file_has_stages(const std::string& path);
 

@@ -24,7 +24,7 @@ void mark_trainer_keys(FieldReader& root) {
                           "warmup_env_steps", "updates_per_env_step", "learning_starts", "eval_every",
                           "eval_episodes", "buffer_capacity", "discriminator_every", "progress_seconds",
                           "output_dir", "init_checkpoint", "sac", "mixup", "energy_model", "beta_solver",
-                          "service"}) {
+                          "select_policy", "service"}) {
     root.raw(key);
   }
 }

@@ -17,14 +17,18 @@ common::ScenarioConfig evaluation_scenario(const common::ScenarioConfig& scenari
   return config;
 }
 
-}  // namespace
-
-std::vector<std::uint64_t> evaluation_seeds(int count) {
+std::vector<std::uint64_t> consecutive_seeds(std::uint64_t base, int count) {
   MACT_CHECK(count >= 0) << "count = " << count;
   std::vector<std::uint64_t> seeds(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) seeds[static_cast<std::size_t>(i)] = kEvaluationSeedBase + static_cast<std::uint64_t>(i);
+  for (int i = 0; i < count; ++i) seeds[static_cast<std::size_t>(i)] = base + static_cast<std::uint64_t>(i);
   return seeds;
 }
+
+}  // namespace
+
+std::vector<std::uint64_t> evaluation_seeds(int count) { return consecutive_seeds(kEvaluationSeedBase, count); }
+
+std::vector<std::uint64_t> validation_seeds(int count) { return consecutive_seeds(kValidationSeedBase, count); }
 
 int near_misses(const common::EpisodeMetrics& episode) {
   int count = 0;

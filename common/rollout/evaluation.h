@@ -19,6 +19,11 @@ namespace mact::common {
 /// Base of the evaluation seed list; training seeds are derived from the run
 /// seed with common::derive_seed and never take these values in practice.
 inline constexpr std::uint64_t kEvaluationSeedBase = 0xE7A1'0000'0000'0000ULL;
+/// Base of the validation seed list: the seeds a trainer chooses its shipped
+/// policy on (learner/policy_selector.h). Disjoint from the evaluation seeds
+/// (for fewer than 2^48 of either), so that choosing a policy never looks at
+/// the episodes it is then measured on.
+inline constexpr std::uint64_t kValidationSeedBase = 0x7A1D'0000'0000'0000ULL;
 
 /// An agent that did not arrive but ended closer than this to its goal,
 /// metres, counts as a near miss (EvaluationSummary::near_misses).
@@ -29,6 +34,8 @@ int near_misses(const common::EpisodeMetrics& episode);
 
 /// The first `count` evaluation seeds (count >= 0).
 std::vector<std::uint64_t> evaluation_seeds(int count);
+/// The first `count` validation seeds (count >= 0).
+std::vector<std::uint64_t> validation_seeds(int count);
 
 /// Means over episodes (each episode's per-agent means first, as the tables do).
 struct EvaluationSummary {

@@ -17,7 +17,7 @@ namespace {
 // Files of a stage's folder that an earlier run's learner left and that would
 // change a fresh stage: the resume file (the learner would resume from it)
 // and the outputs (a stage that fails must not look finished).
-constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", "policy.bin"};
+constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", "policy.bin", "policy_last.bin"};
 
 std::string context_of(const ClusterConfig& config) {
   return config.source.empty() ? std::string("cluster") : config.source;
@@ -134,8 +134,7 @@ int StagedClusterRun::run(const std::string& from_stage, const std::atomic<bool>
   fs::create_directories(plan_.output_dir);
   // The run's folder holds a final policy only once every stage has finished.
   std::error_code ignored;
-  fs::remove(plan_.output_dir + "/policy.bin", ignored);
-  fs::remove(plan_.output_dir + "/checkpoint.bin", ignored);
+  learner::remove_final_files(plan_.output_dir);
   write_combined_curve(plan_, first - 1);
 
   for (int k = first; k < num_stages; ++k) {
@@ -199,12 +198,9 @@ int StagedClusterRun::run(const std::string& from_stage, const std::atomic<bool>
   }
 
   const learner::TrainingStage& final_stage = stages.back();
-  fs::copy_file(final_stage.dir + "/policy.bin", plan_.output_dir + "/policy.bin",
-                fs::copy_options::overwrite_existing);
-  fs::copy_file(final_stage.dir + "/checkpoint.bin", plan_.output_dir + "/checkpoint.bin",
-                fs::copy_options::overwrite_existing);
-  spdlog::info("all {} stages done: wrote {}/curve.csv and copied stage '{}''s policy.bin, checkpoint.bin there",
-               num_stages, plan_.output_dir, final_stage.name);
+  const std::string copied = learner::copy_final_files(final_stage.dir, plan_.output_dir);
+  spdlog::info("all {} stages done: wrote {}/curve.csv and copied stage '{}''s {} there", num_stages,
+               plan_.output_dir, final_stage.name, copied);
   return 0;
 }
 

@@ -24,6 +24,9 @@ mact_add_test(NAME learner_training_stages_run_test SOURCES training_stages_run_
 mact_add_test(NAME learner_experiment_configs_test SOURCES experiment_configs_test.cpp
   LIBS mact::local_trainer mact::ppo mact::cluster mact::gateway mact::lab_emulator mact::baselines
   LABEL unit TIMEOUT 60)
+# Which policy a run ships: the best on the validation seeds, resumed, off (unit)
+mact_add_test(NAME learner_policy_selector_test SOURCES policy_selector_test.cpp
+  LIBS mact::local_trainer mact::baselines LABEL unit TIMEOUT 60)
 # A resumed learner's wall clock continues its curve (unit)
 mact_add_test(NAME learner_training_run_test SOURCES training_run_test.cpp LIBS mact::local_trainer
   LABEL unit TIMEOUT 60)

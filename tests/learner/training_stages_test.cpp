@@ -248,6 +248,10 @@ TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
       EXPECT_FALSE(c->beta_solver.relative()) << n;
       ASSERT_TRUE(c->mixup.max_slot_jump) << n;
       EXPECT_EQ(*c->mixup.max_slot_jump, 0.25f) << n;
+      // policy.bin: the best on 50 validation episodes (learner/policy_selector.h)
+      EXPECT_EQ(c->select_policy.validation_episodes, 50) << n;
+      EXPECT_EQ(c->select_policy.danger_weight, 10.0) << n;
+      EXPECT_EQ(c->select_policy.min_success, 0.5) << n;
     }
     EXPECT_EQ(second.train_arrival_mode, common::ArrivalMode::kStop);
     EXPECT_EQ(second.warmup_env_steps, 0);

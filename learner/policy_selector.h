@@ -1,0 +1,104 @@
+#pragma once
+/// Which policy a run ships. A training run's policy keeps moving: on the
+/// local cluster the curve's success swings by 20-40 points between
+/// evaluations late in training (docs/RESULTS.md section 22), so the last
+/// policy is a lottery ticket. With selection on, every evaluation also runs
+/// the deterministic policy on the validation seeds (common::validation_seeds:
+/// disjoint from the evaluation seeds that the curve, mact_evaluate and the
+/// tables use, and from the training arenas' seeds), scores it as
+/// success - danger_weight * danger and keeps the best so far in
+/// policy_best.bin (below min_success, success alone ranks: see
+/// PolicySelectionConfig); at the end the run's policy.bin is that policy and
+/// policy_last.bin the last one. selection.csv holds one row per candidate.
+/// The checkpoint (what a next stage or a resumed learner starts from) is
+/// always the last state: selection only chooses what is shipped.
+
+#include <cstdint>
+#include <string>
+
+#include "common/nn/gaussian_policy.h"
+#include "common/policy/policy.h"
+#include "common/sim/scenario_config.h"
+#include "common/util/yaml_fields.h"
+
+namespace mact::learner {
+
+struct PolicySelectionConfig {
+  /// Episodes on the validation seeds at each evaluation; 0 = off (policy.bin
+  /// is the last policy, as before selection existed), else in [1, 10000].
+  int validation_episodes = 0;
+  /// score = success_rate - danger_weight * danger_rate (both shares of 1);
+  /// >= 0. At 10 one point of danger-state rate costs ten points of success.
+  double danger_weight = 10.0;
+  /// Candidates that solve fewer than this share of the validation episodes
+  /// rank below every candidate that solves more, among themselves by
+  /// success alone: a policy that stands still (0% success, 0% danger) never
+  /// beats one that reaches its goals with some contact. In [0, 1].
+  double min_success = 0.5;
+
+  bool enabled() const { return validation_episodes > 0; }
+  /// Throws ConfigError naming the first bad field.
+  void validate() const;
+};
+
+/// Reads the `select_policy` section of a trainer YAML (strict).
+void read_policy_selection(common::FieldReader& root, PolicySelectionConfig& config);
+
+/// One evaluation on the validation seeds.
+struct SelectionCandidate {
+  std::int64_t env_steps = 0;
+  std::int64_t updates = 0;
+  int episodes = 0;
+  double success_rate = 0.0;
+  double danger_rate = 0.0;
+  double score = 0.0;  ///< success_rate - danger_weight * danger_rate
+  bool eligible = false;  ///< success_rate >= min_success
+  bool best = false;  ///< ranks above every earlier candidate (then saved)
+};
+
+class PolicySelector {
+ public:
+  /// Files go into `output_dir` (which exists). `resume`: a restarted learner
+  /// continues an existing selection.csv and its best (if policy_best.bin is
+  /// still there; else it starts over, with a warning). Otherwise
+  /// selection.csv, policy_best.bin and policy_last.bin are started afresh.
+  PolicySelector(const PolicySelectionConfig& config, const std::string& output_dir, bool resume = false);
+
+  bool enabled() const { return config_.enabled(); }
+
+  /// Runs `eval_policy` (the deterministic view of `policy`) on the
+  /// validation seeds in `scenario` (stop mode, per-arena batching: the
+  /// metrics depend only on the policy) and offer()s the result. Off: does
+  /// nothing and returns a candidate with episodes = 0.
+  SelectionCandidate consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
+                              const common::GaussianPolicy& policy, std::int64_t env_steps,
+                              std::int64_t updates);
+  /// Scores `candidate` (success and danger set), appends it to
+  /// selection.csv and, when it ranks above the best so far (eligible
+  /// before not; then the higher score, or among the not eligible the higher
+  /// success; a tie keeps the earlier), saves `policy` as policy_best.bin
+  /// (atomically). Returns it with score, eligible and best set.
+  SelectionCandidate offer(SelectionCandidate candidate, const common::GaussianPolicy& policy);
+
+  /// Writes the run's policy.bin: off, `last`; on, `last` as policy_last.bin
+  /// and the best candidate as policy.bin (`last` if none was offered).
+  void write_final(const common::GaussianPolicy& last) const;
+
+  /// The best candidate so far (episodes = 0 if none).
+  const SelectionCandidate& best() const { return best_; }
+  /// "  validation 96% / 0.12% (best)", appended to an evaluation's log line;
+  /// "" for a candidate of a selector that is off.
+  static std::string describe(const SelectionCandidate& candidate);
+
+  /// True when `a` ranks above `b` (both scored): see offer().
+  static bool ranks_above(const SelectionCandidate& a, const SelectionCandidate& b);
+
+ private:
+  SelectionCandidate scored(SelectionCandidate c) const;
+
+  PolicySelectionConfig config_;
+  std::string dir_;
+  SelectionCandidate best_;
+};
+
+}  // namespace mact::learner
