@@ -217,7 +217,7 @@ void LearnerService::run() {
     p.energy = last_energy;
     p.alpha = core.sac().alpha();
     const SelectionCandidate c =
-        selector.consider(config_.scenario, eval_policy, core.sac().policy(), state.env_steps, core.updates());
+        selector.consider(config_.scenario, eval_policy, core.sac(), state.env_steps, core.updates());
     run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", p.beta, core.mean_policy_lag(),
                               PolicySelector::describe(c)), {});
   };

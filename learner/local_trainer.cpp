@@ -210,7 +210,7 @@ void LocalTrainer::run(const std::function<void(const CurvePoint&)>& on_point) {
     p.energy = m.discriminator.last_energy();
     p.alpha = learner.sac().alpha();
     const SelectionCandidate c =
-        selector.consider(config_.scenario, eval_policy, learner.sac().policy(), env_steps, m.updates);
+        selector.consider(config_.scenario, eval_policy, learner.sac(), env_steps, m.updates);
     run.record(p, fmt::format("beta {:.3f}{}", p.beta, PolicySelector::describe(c)), on_point);
   };
 

@@ -21,6 +21,7 @@ constexpr const char* kHeader = "env_steps,updates,episodes,success_rate,danger_
 
 std::string csv_path(const std::string& dir) { return dir + "/selection.csv"; }
 std::string best_path(const std::string& dir) { return dir + "/policy_best.bin"; }
+std::string best_checkpoint_path(const std::string& dir) { return dir + "/checkpoint_best.bin"; }
 
 // The rows of an existing selection.csv (success and danger read; score,
 // eligibility and best are the selector's to derive). Throws ConfigError on a
@@ -82,15 +83,15 @@ PolicySelector::PolicySelector(const PolicySelectionConfig& config, const std::s
     return;
   }
   std::error_code ignored;
-  fs::remove(best_path(dir_), ignored);
-  fs::remove(dir_ + "/policy_last.bin", ignored);
+  for (const std::string& stale : {best_path(dir_), best_checkpoint_path(dir_), dir_ + "/policy_last.bin"}) {
+    fs::remove(stale, ignored);
+  }
   std::ofstream out(csv, std::ios::trunc);
   if (!(out << kHeader << '\n')) throw common::ConfigError(csv + ": cannot be written");
 }
 
 SelectionCandidate PolicySelector::consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
-                                            const common::GaussianPolicy& policy, std::int64_t env_steps,
-                                            std::int64_t updates) {
+                                            const Sac& sac, std::int64_t env_steps, std::int64_t updates) {
   SelectionCandidate c;
   if (!enabled()) return c;
   const std::vector<std::uint64_t> seeds = common::validation_seeds(config_.validation_episodes);
@@ -100,7 +101,7 @@ SelectionCandidate PolicySelector::consider(const common::ScenarioConfig& scenar
   c.episodes = eval.summary.episodes;
   c.success_rate = eval.summary.success_rate;
   c.danger_rate = eval.summary.danger_rate;
-  return offer(c, policy);
+  return offer(c, sac.policy(), &sac);
 }
 
 bool PolicySelector::ranks_above(const SelectionCandidate& a, const SelectionCandidate& b) {
@@ -114,11 +115,13 @@ SelectionCandidate PolicySelector::scored(SelectionCandidate c) const {
   return c;
 }
 
-SelectionCandidate PolicySelector::offer(SelectionCandidate c, const common::GaussianPolicy& policy) {
+SelectionCandidate PolicySelector::offer(SelectionCandidate c, const common::GaussianPolicy& policy,
+                                         const Sac* sac) {
   c = scored(c);
   c.best = best_.episodes == 0 || ranks_above(c, best_);
   if (c.best) {
     policy.save(best_path(dir_));
+    if (sac) sac->save_checkpoint(best_checkpoint_path(dir_));
     best_ = c;
   }
   std::ofstream out(csv_path(dir_), std::ios::app);

@@ -11,7 +11,9 @@
 /// PolicySelectionConfig); at the end the run's policy.bin is that policy and
 /// policy_last.bin the last one. selection.csv holds one row per candidate.
 /// The checkpoint (what a next stage or a resumed learner starts from) is
-/// always the last state: selection only chooses what is shipped.
+/// the last state; the best candidate's SAC state is also kept, as
+/// checkpoint_best.bin, for a next stage that starts from it (a stage's
+/// `start_from: best`, learner/training_stages.h).
 
 #include <cstdint>
 #include <string>
@@ -20,6 +22,7 @@
 #include "common/policy/policy.h"
 #include "common/sim/scenario_config.h"
 #include "common/util/yaml_fields.h"
+#include "learner/sac.h"
 
 namespace mact::learner {
 
@@ -66,19 +69,20 @@ class PolicySelector {
 
   bool enabled() const { return config_.enabled(); }
 
-  /// Runs `eval_policy` (the deterministic view of `policy`) on the
+  /// Runs `eval_policy` (the deterministic view of `sac`'s policy) on the
   /// validation seeds in `scenario` (stop mode, per-arena batching: the
-  /// metrics depend only on the policy) and offer()s the result. Off: does
-  /// nothing and returns a candidate with episodes = 0.
-  SelectionCandidate consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
-                              const common::GaussianPolicy& policy, std::int64_t env_steps,
-                              std::int64_t updates);
+  /// metrics depend only on the policy) and offer()s the result with `sac`.
+  /// Off: does nothing and returns a candidate with episodes = 0.
+  SelectionCandidate consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy, const Sac& sac,
+                              std::int64_t env_steps, std::int64_t updates);
   /// Scores `candidate` (success and danger set), appends it to
   /// selection.csv and, when it ranks above the best so far (eligible
   /// before not; then the higher score, or among the not eligible the higher
   /// success; a tie keeps the earlier), saves `policy` as policy_best.bin
-  /// (atomically). Returns it with score, eligible and best set.
-  SelectionCandidate offer(SelectionCandidate candidate, const common::GaussianPolicy& policy);
+  /// and, if given, `sac`'s checkpoint as checkpoint_best.bin (both
+  /// atomically). Returns it with score, eligible and best set.
+  SelectionCandidate offer(SelectionCandidate candidate, const common::GaussianPolicy& policy,
+                           const Sac* sac = nullptr);
 
   /// Writes the run's policy.bin: off, `last`; on, `last` as policy_last.bin
   /// and the best candidate as policy.bin (`last` if none was offered).

@@ -176,18 +176,40 @@ StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Nod
                                 "'s checkpoint.bin");
     }
 
+    // Which state of the previous stage this one starts from: its last
+    // (checkpoint.bin) or its best on the validation seeds (checkpoint_best.bin).
+    std::string start_from = "last";
+    if (stage_node["start_from"]) {
+      if (k == 0) {
+        throw common::ConfigError(where + ".start_from: the first stage has no earlier stage to start from "
+                                  "(init_checkpoint sets its start)");
+      }
+      start_from = scalar_string(stage_node["start_from"], where + ".start_from");
+      if (start_from != "last" && start_from != "best") {
+        throw common::ConfigError(where + ".start_from = '" + start_from + "': last or best");
+      }
+      const TrainingStage& previous = plan.stages.back();
+      if (start_from == "best" && (previous.ppo || !previous.config.select_policy.enabled())) {
+        throw common::ConfigError(where + ".start_from = 'best': stage " + std::to_string(k - 1) + " (" +
+                                  previous.name + ") chooses no best state (it needs "
+                                  "select_policy.validation_episodes > 0" + (previous.ppo ? ", not PPO)" : ")"));
+      }
+    }
+
     TrainingStage stage;
     stage.name = name;
     stage.index = k;
     stage.dir = plan.output_dir + "/" + std::to_string(k) + "_" + name;
     YAML::Node overlay = YAML::Clone(stage_node);
     overlay.remove("name");
+    overlay.remove("start_from");
     stage.effective = YAML::Clone(shared);
     common::merge_yaml(stage.effective, overlay);
     common::merge_yaml(stage.effective, run_overrides);
     stage.effective["output_dir"] = stage.dir;
     if (k > 0) {
-      stage.effective["init_checkpoint"] = plan.stages.back().dir + "/checkpoint.bin";
+      stage.effective["init_checkpoint"] =
+          plan.stages.back().dir + (start_from == "best" ? "/checkpoint_best.bin" : "/checkpoint.bin");
     } else if (!first_init_checkpoint.empty()) {
       stage.effective["init_checkpoint"] = first_init_checkpoint;
     }

@@ -26,7 +26,11 @@
 /// does; SAC/MACT: networks, Adam states, alpha and update count, with
 /// buffer, energy model and beta afresh; PPO: policy, value network, Adam
 /// states, RNG and gradient-step count); only the first stage may set
-/// init_checkpoint, no stage may set output_dir. <output_dir>/curve.csv
+/// init_checkpoint, no stage may set output_dir. A stage k > 0 with
+/// `start_from: best` starts from stage k-1's checkpoint_best.bin instead:
+/// its state at the evaluation that scored best on the validation seeds
+/// (stage k-1 needs select_policy on; learner/policy_selector.h); the
+/// default is `start_from: last`. <output_dir>/curve.csv
 /// continues across the stages: env steps, wall seconds and updates counted
 /// from the run's start (PPO's own curves already count gradient steps on
 /// from their init_checkpoint), and a trailing `stage` column. When every

@@ -17,7 +17,8 @@ namespace {
 // Files of a stage's folder that an earlier run's learner left and that would
 // change a fresh stage: the resume file (the learner would resume from it)
 // and the outputs (a stage that fails must not look finished).
-constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", "policy.bin", "policy_last.bin"};
+constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", "checkpoint_best.bin", "policy.bin",
+                                        "policy_last.bin"};
 
 std::string context_of(const ClusterConfig& config) {
   return config.source.empty() ? std::string("cluster") : config.source;
@@ -189,10 +190,12 @@ int StagedClusterRun::run(const std::string& from_stage, const std::atomic<bool>
                     label, joined(result.failed), stages[static_cast<std::size_t>(k + 1)].name);
       return 1;
     }
-    if (!last && !fs::exists(stage.dir + "/checkpoint.bin")) {
-      spdlog::error("{}: the learner exited 0 but left no {}/checkpoint.bin: no later stage starts", label,
-                    stage.dir);
-      return 1;
+    if (!last) {
+      const std::string& next_start = stages[static_cast<std::size_t>(k + 1)].config.init_checkpoint;
+      if (!fs::exists(next_start)) {
+        spdlog::error("{}: the learner exited 0 but left no {}: no later stage starts", label, next_start);
+        return 1;
+      }
     }
     spdlog::info("{} done", label);
   }

@@ -177,7 +177,8 @@ TEST(PolicySelector, OffThePolicyBinIsTheLastPolicy) {
   EXPECT_FALSE(selector.enabled());
   common::ScenarioConfig scenario;
   common::ApfPolicy apf(scenario);
-  const SelectionCandidate c = selector.consider(scenario, apf, make_policy(1), 0, 0);
+  const Sac sac(4, 2, SacConfig{}, 1);
+  const SelectionCandidate c = selector.consider(scenario, apf, sac, 0, 0);
   EXPECT_EQ(c.episodes, 0);
   EXPECT_EQ(PolicySelector::describe(c), "");
   selector.write_final(make_policy(2));
@@ -193,7 +194,8 @@ TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
   PolicySelectionConfig config = on();
   config.validation_episodes = 6;
   PolicySelector selector(config, dir.path().string());
-  const SelectionCandidate c = selector.consider(scenario, apf, make_policy(1), 7000, 3500);
+  const Sac sac(4, 2, SacConfig{}, 1);
+  const SelectionCandidate c = selector.consider(scenario, apf, sac, 7000, 3500);
   const common::EvaluationSummary expected =
       common::evaluate(scenario, apf, common::validation_seeds(6)).summary;
   EXPECT_EQ(c.episodes, 6);
@@ -203,6 +205,8 @@ TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
   EXPECT_EQ(c.danger_rate, expected.danger_rate);
   EXPECT_GT(c.success_rate, 0.5);  // APF solves the 5-agent scenario
   EXPECT_TRUE(c.best);
+  EXPECT_EQ(file_text(dir.file("policy_best.bin")), saved(sac.policy(), dir.file("p.bin")));
+  EXPECT_TRUE(std::filesystem::exists(dir.file("checkpoint_best.bin")));
 }
 
 // Through the in-process trainer on a tiny run: one candidate per evaluation,
@@ -258,6 +262,15 @@ TEST(PolicySelector, TheTrainerShipsTheBestCandidate) {
   EXPECT_EQ(file_text(out + "/policy.bin"), file_text(out + "/policy_best.bin"));
   EXPECT_EQ(file_text(out + "/policy_last.bin"), saved(trainer.sac().policy(), dir.file("last.bin")));
   EXPECT_EQ(file_text(out + "/policy.bin") == file_text(out + "/policy_last.bin"), best == rows.size() - 1);
+  // checkpoint_best.bin is the trainer's state at that candidate.
+  {
+    TrainerConfig from_best = config;
+    from_best.init_checkpoint = out + "/checkpoint_best.bin";
+    from_best.output_dir = dir.file("unused");
+    LocalTrainer loaded(from_best);
+    EXPECT_EQ(static_cast<double>(loaded.sac().update_count()), rows[best][1]);
+    EXPECT_EQ(saved(loaded.sac().policy(), dir.file("loaded.bin")), file_text(out + "/policy.bin"));
+  }
   // The file is the candidate's policy: evaluated again, the same numbers.
   common::GaussianMeanPolicy shipped_mean(shipped, "shipped");
   const common::EvaluationSummary again =

@@ -323,6 +323,26 @@ TEST_F(StagedConfigErrors, OnlyTheFirstStageMaySetInitCheckpointAndNoneOutputDir
   EXPECT_THROW(plan.stage_index("c"), common::ConfigError);
 }
 
+TEST_F(StagedConfigErrors, AStageStartsFromTheEarlierStagesBestStateOnlyWhenItChoosesOne) {
+  const StagedTrainingPlan plan = load_training_stages(write(
+      "select_policy: {validation_episodes: 5}\nstages:\n  - name: a\n  - name: b\n    start_from: best\n"
+      "  - name: c\n    start_from: last\n"));
+  EXPECT_EQ(plan.stages[1].config.init_checkpoint, dir_.file("out") + "/0_a/checkpoint_best.bin");
+  EXPECT_EQ(plan.stages[2].config.init_checkpoint, dir_.file("out") + "/1_b/checkpoint.bin");
+  EXPECT_FALSE(plan.stages[1].effective["start_from"]) << "not a trainer key: the stage's config.yaml re-loads";
+
+  const std::string first = error_of("stages:\n  - name: a\n    start_from: best\n");
+  EXPECT_NE(first.find("stages[0] (a).start_from: the first stage has no earlier stage"), std::string::npos)
+      << first;
+  const std::string word = error_of("select_policy: {validation_episodes: 5}\nstages:\n  - name: a\n"
+                                    "  - name: b\n    start_from: newest\n");
+  EXPECT_NE(word.find("stages[1] (b).start_from = 'newest': last or best"), std::string::npos) << word;
+  const std::string off = error_of("stages:\n  - name: a\n  - name: b\n    start_from: best\n");
+  EXPECT_NE(off.find("stage 0 (a) chooses no best state (it needs select_policy.validation_episodes > 0)"),
+            std::string::npos)
+      << off;
+}
+
 TEST_F(StagedConfigErrors, PpoStagesAreReadStrictlyAndNotMixedWithSacOnes) {
   // A PPO stage after a SAC/MACT one (reference_5.yaml's algorithm: mact), and the other way round.
   const std::string after_sac =
