@@ -54,6 +54,7 @@ void PolicySelectionConfig::validate() const {
                   validation_episodes, "in [0, 10000] (0 = off)");
   common::require_non_negative(c, "danger_weight", danger_weight);
   common::require_in_range(c, "min_success", min_success, 0.0, 1.0);
+  common::require_non_negative(c, "score_tolerance", score_tolerance);
 }
 
 void read_policy_selection(common::FieldReader& root, PolicySelectionConfig& config) {
@@ -61,6 +62,7 @@ void read_policy_selection(common::FieldReader& root, PolicySelectionConfig& con
   s.read("validation_episodes", config.validation_episodes);
   s.read("danger_weight", config.danger_weight);
   s.read("min_success", config.min_success);
+  s.read("score_tolerance", config.score_tolerance);
   s.finish();
 }
 
@@ -71,13 +73,13 @@ PolicySelector::PolicySelector(const PolicySelectionConfig& config, const std::s
   const std::string csv = csv_path(dir_);
   if (resume && fs::exists(csv)) {
     for (const SelectionCandidate& row : read_rows(csv)) {
-      const SelectionCandidate c = scored(row);
-      if (best_.episodes == 0 || ranks_above(c, best_)) best_ = c;
+      SelectionCandidate c = scored(row);
+      c.best = chooses(c);
+      if (c.best) best_ = c;
     }
-    best_.best = best_.episodes > 0;
     if (best_.episodes > 0 && !fs::exists(best_path(dir_))) {
       spdlog::warn("{}: {} is missing; the selection starts over", csv, best_path(dir_));
-      best_ = SelectionCandidate{};
+      best_ = top_ = SelectionCandidate{};
       std::ofstream(csv, std::ios::trunc) << kHeader << '\n';
     }
     return;
@@ -115,10 +117,20 @@ SelectionCandidate PolicySelector::scored(SelectionCandidate c) const {
   return c;
 }
 
+bool PolicySelector::chooses(const SelectionCandidate& c) {
+  if (top_.episodes == 0 || ranks_above(c, top_)) {
+    top_ = c;
+    return true;
+  }
+  if (c.eligible != top_.eligible) return false;
+  const double tolerance = config_.score_tolerance;
+  return c.eligible ? c.score >= top_.score - tolerance : c.success_rate >= top_.success_rate - tolerance;
+}
+
 SelectionCandidate PolicySelector::offer(SelectionCandidate c, const common::GaussianPolicy& policy,
                                          const Sac* sac) {
   c = scored(c);
-  c.best = best_.episodes == 0 || ranks_above(c, best_);
+  c.best = chooses(c);
   if (c.best) {
     policy.save(best_path(dir_));
     if (sac) sac->save_checkpoint(best_checkpoint_path(dir_));

@@ -6,9 +6,13 @@
 /// the deterministic policy on the validation seeds (common::validation_seeds:
 /// disjoint from the evaluation seeds that the curve, mact_evaluate and the
 /// tables use, and from the training arenas' seeds), scores it as
-/// success - danger_weight * danger and keeps the best so far in
-/// policy_best.bin (below min_success, success alone ranks: see
-/// PolicySelectionConfig); at the end the run's policy.bin is that policy and
+/// success - danger_weight * danger (below min_success, success alone ranks:
+/// see PolicySelectionConfig) and keeps, in policy_best.bin, the LATEST
+/// candidate whose score is within score_tolerance of the highest so far: 50
+/// episodes cannot tell 100% / 0.2% from 100% / 0.4%, and the maximum of many
+/// noisy scores picks noise (measured: docs/RESULTS.md section 23), so among
+/// candidates that are equally good within the noise the most trained one is
+/// shipped. At the end the run's policy.bin is that policy and
 /// policy_last.bin the last one. selection.csv holds one row per candidate.
 /// The checkpoint (what a next stage or a resumed learner starts from) is
 /// the last state; the best candidate's SAC state is also kept, as
@@ -38,6 +42,10 @@ struct PolicySelectionConfig {
   /// success alone: a policy that stands still (0% success, 0% danger) never
   /// beats one that reaches its goals with some contact. In [0, 1].
   double min_success = 0.5;
+  /// A candidate within this much of the highest score so far (of success,
+  /// among candidates below min_success) is chosen over earlier ones; >= 0.
+  /// 0: only a candidate that scores at least the highest is chosen.
+  double score_tolerance = 0.05;
 
   bool enabled() const { return validation_episodes > 0; }
   /// Throws ConfigError naming the first bad field.
@@ -56,7 +64,7 @@ struct SelectionCandidate {
   double danger_rate = 0.0;
   double score = 0.0;  ///< success_rate - danger_weight * danger_rate
   bool eligible = false;  ///< success_rate >= min_success
-  bool best = false;  ///< ranks above every earlier candidate (then saved)
+  bool best = false;  ///< chosen: the latest within score_tolerance of the top (then saved)
 };
 
 class PolicySelector {
@@ -76,11 +84,12 @@ class PolicySelector {
   SelectionCandidate consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy, const Sac& sac,
                               std::int64_t env_steps, std::int64_t updates);
   /// Scores `candidate` (success and danger set), appends it to
-  /// selection.csv and, when it ranks above the best so far (eligible
-  /// before not; then the higher score, or among the not eligible the higher
-  /// success; a tie keeps the earlier), saves `policy` as policy_best.bin
-  /// and, if given, `sac`'s checkpoint as checkpoint_best.bin (both
-  /// atomically). Returns it with score, eligible and best set.
+  /// selection.csv and, when it is chosen (it ranks above the top so far:
+  /// eligible before not, then the higher score, or among the not eligible
+  /// the higher success; or it is within score_tolerance of the top, in the
+  /// same class), saves `policy` as policy_best.bin and, if given, `sac`'s
+  /// checkpoint as checkpoint_best.bin (both atomically). Returns it with
+  /// score, eligible and best set.
   SelectionCandidate offer(SelectionCandidate candidate, const common::GaussianPolicy& policy,
                            const Sac* sac = nullptr);
 
@@ -88,8 +97,10 @@ class PolicySelector {
   /// and the best candidate as policy.bin (`last` if none was offered).
   void write_final(const common::GaussianPolicy& last) const;
 
-  /// The best candidate so far (episodes = 0 if none).
+  /// The chosen candidate so far (episodes = 0 if none).
   const SelectionCandidate& best() const { return best_; }
+  /// The highest-ranked candidate so far (episodes = 0 if none).
+  const SelectionCandidate& top() const { return top_; }
   /// "  validation 96% / 0.12% (best)", appended to an evaluation's log line;
   /// "" for a candidate of a selector that is off.
   static std::string describe(const SelectionCandidate& candidate);
@@ -99,10 +110,13 @@ class PolicySelector {
 
  private:
   SelectionCandidate scored(SelectionCandidate c) const;
+  /// Updates top_ with `c` (scored) and says whether `c` is chosen.
+  bool chooses(const SelectionCandidate& c);
 
   PolicySelectionConfig config_;
   std::string dir_;
   SelectionCandidate best_;
+  SelectionCandidate top_;
 };
 
 }  // namespace mact::learner

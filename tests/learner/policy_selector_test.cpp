@@ -79,8 +79,8 @@ TEST(PolicySelector, KeepsTheBestScoreAndShipsItAsPolicyBin) {
   const SelectionCandidate third = selector.offer(candidate(3000, 0.96, 0.001), c);  // 0.96 - 0.01
   EXPECT_NEAR(third.score, 0.95, 1e-12);
   EXPECT_TRUE(third.best);
-  const SelectionCandidate tie = selector.offer(candidate(4000, 0.96, 0.001), b);  // equal: the earlier stays
-  EXPECT_FALSE(tie.best);
+  const SelectionCandidate fall = selector.offer(candidate(4000, 0.90, 0.002), b);  // 0.88 < 0.95 - 0.05
+  EXPECT_FALSE(fall.best);
   EXPECT_EQ(selector.best().env_steps, 3000);
 
   selector.write_final(last);
@@ -95,9 +95,30 @@ TEST(PolicySelector, KeepsTheBestScoreAndShipsItAsPolicyBin) {
   EXPECT_EQ(rows[1], "1000,500,50,0.9,0.01,0.8,1");
   EXPECT_EQ(rows[2], "2000,1000,50,1,0.05,0.5,0");
   EXPECT_EQ(rows[3], "3000,1500,50,0.96,0.001,0.95,1");
-  EXPECT_EQ(rows[4], "4000,2000,50,0.96,0.001,0.95,0");
+  EXPECT_EQ(rows[4], "4000,2000,50,0.9,0.002,0.88,0");
   EXPECT_EQ(PolicySelector::describe(third), "  validation 96% / 0.10% (best)");
   EXPECT_EQ(PolicySelector::describe(second), "  validation 100% / 5.00%");
+}
+
+// 50 episodes cannot tell these apart: the most trained one is shipped.
+TEST(PolicySelector, AmongCandidatesWithinTheToleranceTheLatestIsShipped) {
+  process::testing::ScratchDir dir("mact_policy_selector_test");
+  PolicySelector selector(on(), dir.path().string());  // score_tolerance 0.05
+  EXPECT_TRUE(selector.offer(candidate(50000, 1.00, 0.0019), make_policy(1)).best);   // 0.981, the top
+  EXPECT_TRUE(selector.offer(candidate(90000, 1.00, 0.0022), make_policy(2)).best);   // 0.978
+  EXPECT_TRUE(selector.offer(candidate(140000, 1.00, 0.0046), make_policy(3)).best);  // 0.954
+  EXPECT_FALSE(selector.offer(candidate(150000, 0.92, 0.0030), make_policy(4)).best);  // 0.89 < 0.931
+  EXPECT_EQ(selector.best().env_steps, 140000);
+  EXPECT_EQ(selector.top().env_steps, 50000);
+
+  process::testing::ScratchDir strict_dir("mact_policy_selector_test");
+  PolicySelectionConfig strict = on();
+  strict.score_tolerance = 0.0;  // only a candidate at or above the top
+  PolicySelector exact(strict, strict_dir.path().string());
+  EXPECT_TRUE(exact.offer(candidate(50000, 1.00, 0.0019), make_policy(1)).best);
+  EXPECT_FALSE(exact.offer(candidate(90000, 1.00, 0.0022), make_policy(2)).best);
+  EXPECT_TRUE(exact.offer(candidate(100000, 1.00, 0.0019), make_policy(3)).best);  // equal to the top
+  EXPECT_EQ(exact.best().env_steps, 100000);
 }
 
 TEST(PolicySelector, TheDangerWeightDecides) {
@@ -128,8 +149,9 @@ TEST(PolicySelector, APolicyThatStandsStillNeverBeatsOneThatArrives) {
   PolicySelector low(on(), dir2.path().string());
   EXPECT_TRUE(low.offer(candidate(0, 0.10, 0.0), make_policy(1)).best);
   EXPECT_TRUE(low.offer(candidate(1000, 0.20, 0.30), make_policy(2)).best);
-  EXPECT_FALSE(low.offer(candidate(2000, 0.20, 0.0), make_policy(3)).best);
-  EXPECT_EQ(low.best().env_steps, 1000);
+  EXPECT_TRUE(low.offer(candidate(2000, 0.20, 0.0), make_policy(3)).best);   // as successful: the later
+  EXPECT_FALSE(low.offer(candidate(3000, 0.10, 0.0), make_policy(4)).best);  // 0.10 < 0.20 - 0.05
+  EXPECT_EQ(low.best().env_steps, 2000);
 }
 
 TEST(PolicySelector, AResumedSelectorKeepsItsBestAndAFreshOneStartsOver) {
@@ -146,7 +168,7 @@ TEST(PolicySelector, AResumedSelectorKeepsItsBestAndAFreshOneStartsOver) {
     PolicySelector resumed(on(), out, true);  // a restarted learner
     EXPECT_EQ(resumed.best().env_steps, 2000);
     EXPECT_NEAR(resumed.best().score, 0.95, 1e-6);
-    EXPECT_FALSE(resumed.offer(candidate(4000, 0.94, 0.0), b).best);
+    EXPECT_FALSE(resumed.offer(candidate(4000, 0.85, 0.0), b).best);  // 0.85 < 0.95 - 0.05
     resumed.write_final(c);
     EXPECT_EQ(file_text(out + "/policy.bin"), saved(a, dir.file("a.bin")));
     EXPECT_EQ(lines_of(out + "/selection.csv").size(), 5u);  // the header and four rows
@@ -241,6 +263,7 @@ TEST(PolicySelector, TheTrainerShipsTheBestCandidate) {
   std::vector<std::vector<double>> rows;
   for (std::size_t i = 1; i < lines.size(); ++i) rows.push_back(csv_numbers(lines[i]));
   std::size_t best = 0;
+  double top = -1.0;
   std::set<double> successes;
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const std::vector<double>& r = rows[i];  // env_steps,updates,episodes,success,danger,score,best
@@ -250,7 +273,8 @@ TEST(PolicySelector, TheTrainerShipsTheBestCandidate) {
     EXPECT_EQ(r[4], 0.0) << lines[i + 1];  // one robot in an empty arena: no danger
     EXPECT_LT(r[3], 0.5) << lines[i + 1];  // all below min_success: success alone ranks
     EXPECT_NEAR(r[5], r[3] - 10.0 * r[4], 1e-6) << lines[i + 1];
-    EXPECT_EQ(r[6] == 1.0, i == 0 || r[3] > rows[best][3]) << lines[i + 1];
+    top = std::max(top, r[3]);
+    EXPECT_EQ(r[6] == 1.0, r[3] >= top - 0.05) << lines[i + 1];  // the latest within the tolerance
     if (r[6] == 1.0) best = i;
     successes.insert(r[3]);
   }
@@ -302,6 +326,9 @@ TEST(PolicySelector, BadSettingsAreRefusedByName) {
   EXPECT_THROW(config.validate(), common::ConfigError);
   config.danger_weight = 10.0;
   config.min_success = 1.5;
+  EXPECT_THROW(config.validate(), common::ConfigError);
+  config.min_success = 0.5;
+  config.score_tolerance = -0.1;
   EXPECT_THROW(config.validate(), common::ConfigError);
 
   process::testing::ScratchDir dir("mact_policy_selector_test");

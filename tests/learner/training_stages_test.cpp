@@ -252,6 +252,7 @@ TEST(TrainingStagesTest, DefaultRecipesAreTwoStagesWithABindingTolerance) {
       EXPECT_EQ(c->select_policy.validation_episodes, 50) << n;
       EXPECT_EQ(c->select_policy.danger_weight, 10.0) << n;
       EXPECT_EQ(c->select_policy.min_success, 0.5) << n;
+      EXPECT_EQ(c->select_policy.score_tolerance, 0.05) << n;
     }
     EXPECT_EQ(second.train_arrival_mode, common::ArrivalMode::kStop);
     EXPECT_EQ(second.warmup_env_steps, 0);
