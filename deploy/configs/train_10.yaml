@@ -21,10 +21,11 @@
 # After a Ctrl-C, --from-stage NAME reruns the stages from NAME on.
 base: deploy/configs/reference_10.yaml
 output_dir: runs/train_10
-# The policy shipped: each stage's policy.bin is its policy with the best score
-# on 50 validation episodes (seeds that no evaluation and no training arena
-# uses), success - 10 x danger-state rate, over its evaluations; policy_last.bin
-# is the last (learner/policy_selector.h; docs/RESULTS.md section 23).
+# The policy shipped: each stage's policy.bin is the latest of its evaluations'
+# policies whose score on 50 validation episodes (seeds that no evaluation and
+# no training arena uses), success - 10 x danger-state rate, is within 0.05 of
+# the best; policy_last.bin is the last (learner/policy_selector.h;
+# docs/RESULTS.md section 23).
 select_policy:
   validation_episodes: 50
 stages:

@@ -10,7 +10,7 @@
 # layout, curves and --from-stage as in train_10.yaml.
 base: deploy/configs/reference_5.yaml
 output_dir: runs/train_5
-select_policy:                  # policy.bin: the best on 50 validation episodes, as train_10.yaml
+select_policy:                  # policy.bin: chosen on 50 validation episodes, as train_10.yaml
   validation_episodes: 50
 stages:
   - name: stage1                # the paper's reward on 10 agents, continue mode
