@@ -43,8 +43,8 @@ class LearnerService {
   /// Runs to the env-step budget or until stop(); then evaluates once more
   /// and writes policy.bin, checkpoint.bin (SAC format, for --init-checkpoint
   /// and mact_evaluate) and learner_checkpoint.bin. With select_policy on,
-  /// policy.bin is the policy that scored best on the validation seeds (a
-  /// restarted learner keeps the selection) and policy_last.bin the last
+  /// policy.bin is the policy chosen on the validation seeds (a restarted
+  /// learner keeps the selection) and policy_last.bin the last
   /// (learner/policy_selector.h).
   void run();
   void stop() { stop_.store(true); }
