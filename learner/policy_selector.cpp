@@ -20,8 +20,9 @@ namespace fs = std::filesystem;
 constexpr const char* kHeader = "env_steps,updates,episodes,success_rate,danger_rate,score,best";
 
 std::string csv_path(const std::string& dir) { return dir + "/selection.csv"; }
-std::string best_path(const std::string& dir) { return dir + "/policy_best.bin"; }
-std::string best_checkpoint_path(const std::string& dir) { return dir + "/checkpoint_best.bin"; }
+std::string best_path(const std::string& dir) { return dir + "/" + kBestPolicyFile; }
+std::string best_checkpoint_path(const std::string& dir) { return dir + "/" + kBestCheckpointFile; }
+std::string last_path(const std::string& dir) { return dir + "/" + kLastPolicyFile; }
 
 // The rows of an existing selection.csv (success and danger read; score,
 // eligibility and best are the selector's to derive). Throws ConfigError on a
@@ -70,6 +71,7 @@ PolicySelector::PolicySelector(const PolicySelectionConfig& config, const std::s
     : config_(config), dir_(output_dir) {
   config_.validate();
   if (!enabled()) return;
+  seeds_ = common::validation_seeds(config_.validation_episodes);
   const std::string csv = csv_path(dir_);
   if (resume && fs::exists(csv)) {
     for (const SelectionCandidate& row : read_rows(csv)) {
@@ -85,7 +87,7 @@ PolicySelector::PolicySelector(const PolicySelectionConfig& config, const std::s
     return;
   }
   std::error_code ignored;
-  for (const std::string& stale : {best_path(dir_), best_checkpoint_path(dir_), dir_ + "/policy_last.bin"}) {
+  for (const std::string& stale : {best_path(dir_), best_checkpoint_path(dir_), last_path(dir_)}) {
     fs::remove(stale, ignored);
   }
   std::ofstream out(csv, std::ios::trunc);
@@ -96,8 +98,7 @@ SelectionCandidate PolicySelector::consider(const common::ScenarioConfig& scenar
                                             const Sac& sac, std::int64_t env_steps, std::int64_t updates) {
   SelectionCandidate c;
   if (!enabled()) return c;
-  const std::vector<std::uint64_t> seeds = common::validation_seeds(config_.validation_episodes);
-  const common::EvaluationResult eval = common::evaluate(scenario, eval_policy, seeds);
+  const common::EvaluationResult eval = common::evaluate(scenario, eval_policy, seeds_);
   c.env_steps = env_steps;
   c.updates = updates;
   c.episodes = eval.summary.episodes;
@@ -149,7 +150,7 @@ void PolicySelector::write_final(const common::GaussianPolicy& last) const {
     last.save(policy);
     return;
   }
-  last.save(dir_ + "/policy_last.bin");
+  last.save(last_path(dir_));
   // Through a temporary name, as every policy file is written.
   fs::copy_file(best_path(dir_), policy + ".tmp", fs::copy_options::overwrite_existing);
   fs::rename(policy + ".tmp", policy);

@@ -21,6 +21,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/nn/gaussian_policy.h"
 #include "common/policy/policy.h"
@@ -29,6 +30,11 @@
 #include "learner/sac.h"
 
 namespace mact::learner {
+
+/// The files a selector writes into its run's folder besides policy.bin and selection.csv.
+inline constexpr const char* kBestPolicyFile = "policy_best.bin";          ///< the chosen policy so far
+inline constexpr const char* kBestCheckpointFile = "checkpoint_best.bin";  ///< its SAC state
+inline constexpr const char* kLastPolicyFile = "policy_last.bin";          ///< the last policy, at the end
 
 struct PolicySelectionConfig {
   /// Episodes on the validation seeds at each evaluation; 0 = off (policy.bin
@@ -115,6 +121,7 @@ class PolicySelector {
 
   PolicySelectionConfig config_;
   std::string dir_;
+  std::vector<std::uint64_t> seeds_;  ///< the validation seeds (empty when off)
   SelectionCandidate best_;
   SelectionCandidate top_;
 };

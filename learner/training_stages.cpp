@@ -10,6 +10,7 @@
 
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
+#include "learner/policy_selector.h"
 
 namespace mact::learner {
 
@@ -209,7 +210,7 @@ StagedTrainingPlan load_training_stages(const std::string& path, const YAML::Nod
     stage.effective["output_dir"] = stage.dir;
     if (k > 0) {
       stage.effective["init_checkpoint"] =
-          plan.stages.back().dir + (start_from == "best" ? "/checkpoint_best.bin" : "/checkpoint.bin");
+          plan.stages.back().dir + "/" + (start_from == "best" ? kBestCheckpointFile : "checkpoint.bin");
     } else if (!first_init_checkpoint.empty()) {
       stage.effective["init_checkpoint"] = first_init_checkpoint;
     }
@@ -275,7 +276,6 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
 
   fs::create_directories(plan_.output_dir);
   // The run's folder holds a final policy only once every stage has finished.
-  std::error_code ignored;
   remove_final_files(plan_.output_dir);
   CurveWriter curve(plan_.output_dir + "/curve.csv", false, true);
 
@@ -334,7 +334,7 @@ StagedRunResult StagedTrainer::run(const std::string& from_stage,
 void remove_final_files(const std::string& output_dir) {
   namespace fs = std::filesystem;
   std::error_code ignored;
-  for (const char* file : {"/policy.bin", "/policy_last.bin", "/checkpoint.bin"}) fs::remove(output_dir + file, ignored);
+  for (const char* file : {"policy.bin", kLastPolicyFile, "checkpoint.bin"}) fs::remove(output_dir + "/" + file, ignored);
 }
 
 std::string copy_final_files(const std::string& stage_dir, const std::string& output_dir) {
@@ -343,8 +343,9 @@ std::string copy_final_files(const std::string& stage_dir, const std::string& ou
   fs::copy_file(stage_dir + "/checkpoint.bin", output_dir + "/checkpoint.bin", fs::copy_options::overwrite_existing);
   // With policy selection on (learner/policy_selector.h) policy.bin is the
   // chosen policy and policy_last.bin the last.
-  if (!fs::exists(stage_dir + "/policy_last.bin")) return "policy.bin, checkpoint.bin";
-  fs::copy_file(stage_dir + "/policy_last.bin", output_dir + "/policy_last.bin", fs::copy_options::overwrite_existing);
+  const std::string last = std::string("/") + kLastPolicyFile;
+  if (!fs::exists(stage_dir + last)) return "policy.bin, checkpoint.bin";
+  fs::copy_file(stage_dir + last, output_dir + last, fs::copy_options::overwrite_existing);
   return "policy.bin (chosen on the validation seeds), policy_last.bin, checkpoint.bin";
 }
 

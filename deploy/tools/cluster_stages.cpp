@@ -7,6 +7,7 @@
 
 #include "common/util/config_error.h"
 #include "learner/learning_curve.h"
+#include "learner/policy_selector.h"
 
 namespace mact::launch {
 
@@ -17,8 +18,8 @@ namespace {
 // Files of a stage's folder that an earlier run's learner left and that would
 // change a fresh stage: the resume file (the learner would resume from it)
 // and the outputs (a stage that fails must not look finished).
-constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", "checkpoint_best.bin", "policy.bin",
-                                        "policy_last.bin"};
+constexpr const char* kStaleFiles[] = {"learner_checkpoint.bin", "checkpoint.bin", learner::kBestCheckpointFile,
+                                        "policy.bin", learner::kLastPolicyFile};
 
 std::string context_of(const ClusterConfig& config) {
   return config.source.empty() ? std::string("cluster") : config.source;
