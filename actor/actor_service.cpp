@@ -28,6 +28,10 @@ namespace {
 // Chunks held while the learner cannot take them, before stepping waits:
 // three bursts of 40 chunks (a 4-arena actor of 10 agents ends 40 chunks in one step), ~1.4 MB.
 constexpr std::size_t kMaxPendingChunks = 128;
+// Chunks per mact/transitions sample: what the arenas end in one step travels
+// as one sample (a 4-arena actor of 10 agents: 40 chunks, ~0.5 MB at chunk
+// length 50), up to this many; more are split over several samples.
+constexpr std::size_t kMaxSampleChunks = 64;
 }  // namespace
 
 void ActorServiceConfig::validate() const {
@@ -73,7 +77,7 @@ void ActorService::run() {
   common::Rng rng(common::derive_seed(rollout_config.seed, 7));
 
   dds::Participant participant(sc.domain);
-  dds::Writer<mact::msg::TransitionChunkPubSubType> chunk_writer(
+  dds::Writer<mact::msg::TransitionBatchPubSubType> chunk_writer(
       participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.writer);
   dds::TopicWriter<mact::msg::EpisodePubSubType> episode_writer(participant, sc.topic_prefix, dds::kEpisodesTopic,
                                                                  dds::kEpisodesQos.writer, sc.ros2_names);
@@ -130,9 +134,19 @@ void ActorService::run() {
     ++counters_.policies_applied;
   };
 
-  // Chunks wait here while the learner cannot take them (its history is
+  // Samples wait here while the learner cannot take them (its history is
   // full, or no learner is matched: written then, they would reach no one).
-  std::deque<mact::msg::TransitionChunk> pending;
+  // Each holds the chunks ready after one step (at most kMaxSampleChunks).
+  std::deque<mact::msg::TransitionBatch> pending;
+  std::size_t pending_chunks = 0;
+  // Queues the chunks of one step as one sample (or several, if very many).
+  auto enqueue = [&](const std::vector<common::TransitionChunk>& chunks) {
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      if (i % kMaxSampleChunks == 0) pending.emplace_back().chunks().reserve(std::min(kMaxSampleChunks, chunks.size() - i));
+      dds::to_msg(chunks[i], pending.back().chunks().emplace_back());
+    }
+    pending_chunks += chunks.size();
+  };
   // The learner asks actors to pause while its staging is above its
   // high-water mark (mact/learner_stats.inserts_waiting); a pause older than
   // 2 s is ignored (lost stats, or the learner gone), and DDS's reliable
@@ -153,8 +167,11 @@ void ActorService::run() {
   };
   auto flush = [&] {
     while (!pending.empty() && learner_present() && chunk_writer.write(pending.front())) {
-      ++counters_.chunks_published;
-      counters_.transitions_published += pending.front().rewards().size();
+      for (const mact::msg::TransitionChunk& chunk : pending.front().chunks()) {
+        ++counters_.chunks_published;
+        counters_.transitions_published += chunk.rewards().size();
+      }
+      pending_chunks -= pending.front().chunks().size();
       pending.pop_front();
     }
   };
@@ -215,16 +232,13 @@ void ActorService::run() {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   // Benchmark mode: one chunk per agent, built once by stepping the arenas.
-  std::vector<mact::msg::TransitionChunk> templates;
+  std::vector<common::TransitionChunk> templates;
   std::int64_t synthetic_round = 1;
   if (config_.synthetic) {
     while (templates.size() < static_cast<std::size_t>(rollout.total_agents())) {
       rollout.act_random(rng);
       rollout.step(0);
-      for (const common::TransitionChunk& chunk : rollout.ready_chunks()) {
-        templates.emplace_back();
-        dds::to_msg(chunk, templates.back());
-      }
+      for (const common::TransitionChunk& chunk : rollout.ready_chunks()) templates.push_back(chunk);
       rollout.clear_ready();
     }
     spdlog::info("actor {}: synthetic: resending {} pre-built chunks of {} steps", rollout_config.actor_id,
@@ -238,7 +252,7 @@ void ActorService::run() {
     // While the learner asks for a pause, step no further either (what would
     // be stepped now would reach it only later, with a larger policy lag);
     // the benchmark's synthetic chunks only stop at kMaxPendingChunks.
-    if (pending.size() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
+    if (pending_chunks >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
       // Wait 1 ms (a slot frees as soon as the learner takes a chunk), but
       // wake at once for a new policy (hot swap latency).
@@ -250,11 +264,11 @@ void ActorService::run() {
     }
     if (config_.synthetic) {
       // Benchmark mode: the same chunks again, as the next steps of each agent.
-      for (const mact::msg::TransitionChunk& t : templates) {
-        pending.push_back(t);
-        pending.back().first_step(static_cast<std::uint32_t>(synthetic_round * rollout_config.chunk_length));
-        pending.back().policy_version(counters_.policy_version);
+      for (common::TransitionChunk& t : templates) {
+        t.first_step = static_cast<std::uint32_t>(synthetic_round * rollout_config.chunk_length);
+        t.policy_version = counters_.policy_version;
       }
+      enqueue(templates);
       ++synthetic_round;
       counters_.env_steps += static_cast<std::int64_t>(rollout.num_arenas()) * rollout_config.chunk_length;
       flush();
@@ -269,10 +283,7 @@ void ActorService::run() {
       rollout.step(counters_.policy_version);
     }
     counters_.env_steps = rollout.env_steps();
-    for (const common::TransitionChunk& chunk : rollout.ready_chunks()) {
-      pending.emplace_back();
-      dds::to_msg(chunk, pending.back());
-    }
+    enqueue(rollout.ready_chunks());
     flush();
     for (const common::EpisodeResult& episode : rollout.finished_episodes()) {
       ++counters_.episodes;
@@ -311,7 +322,7 @@ void ActorService::run() {
     flush();
     if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending.size());
+  if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending_chunks);
   chunk_writer.wait_for_acknowledgments(std::chrono::seconds(2));
   episode_writer.plain().wait_for_acknowledgments(std::chrono::seconds(1));
   spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}",

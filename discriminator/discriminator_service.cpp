@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <vector>
 
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
@@ -103,15 +104,15 @@ void DiscriminatorService::run() {
   common::DiscriminatorCore core(config_.energy, config_.solver, probe.obs_dim(), kAct, config_.pairs_per_step, init_rng);
 
   dds::Participant participant(sc.domain);
-  dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(
+  dds::Reader<mact::msg::TransitionBatchPubSubType> chunk_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.reader);
   dds::Reader<mact::msg::LearnerStatsPubSubType> stats_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kLearnerStatsTopic), dds::kStatsQos.reader);
   dds::Writer<mact::msg::BetaPubSubType> beta_writer(
       participant, dds::topic_name(sc.topic_prefix, dds::kBetaTopic), dds::kBetaQos.writer);
 
-  mact::msg::TransitionChunk chunk_msg;
-  common::TransitionChunk chunk;
+  mact::msg::TransitionBatch batch_msg;
+  std::vector<common::TransitionChunk> chunks;
   mact::msg::LearnerStats stats_msg;
   mact::msg::Beta beta_msg;
   StepBudget budget(config_.discriminator_every);
@@ -129,14 +130,13 @@ void DiscriminatorService::run() {
   while (!stop_.load()) {
     const auto now = Clock::now();
     if (config_.max_seconds > 0 && std::chrono::duration<double>(now - start).count() >= config_.max_seconds) break;
-    int taken = 0;
-    while (taken < 256 && chunk_reader.take(chunk_msg)) {
-      ++taken;
-      if (dds::from_msg(chunk_msg, chunk) != dds::DecodeStatus::kOk) {
-        ++undecodable;
-        continue;
-      }
-      buffer.add_chunk(chunk);
+    std::size_t taken = 0;
+    while (taken < 256 && chunk_reader.take(batch_msg)) {
+      chunks.clear();
+      const dds::BatchDecode decoded = dds::from_msg(batch_msg, chunks);
+      taken += chunks.size() + decoded.bad_dims + decoded.bad_size;
+      undecodable += decoded.bad_dims + decoded.bad_size;
+      for (const common::TransitionChunk& chunk : chunks) buffer.add_chunk(chunk);
     }
     while (stats_reader.take(stats_msg)) budget.observe(stats_msg.updates());
     bool stepped = false;

@@ -121,11 +121,11 @@ void GatewayService::run() {
   }
   // The robots' transitions (transitions.publish): one actor on mact/transitions.
   std::unique_ptr<LabTransitions> lab;
-  std::unique_ptr<dds::Writer<mact::msg::TransitionChunkPubSubType>> chunk_writer;
+  std::unique_ptr<dds::Writer<mact::msg::TransitionBatchPubSubType>> chunk_writer;
   if (config_.transitions.publish) {
     lab = std::make_unique<LabTransitions>(config_.transitions, common::clock_incarnation(), config_.scenario,
                                            config_.safety.arrival_radius, core.obs_spec().dim(), n);
-    chunk_writer = std::make_unique<dds::Writer<mact::msg::TransitionChunkPubSubType>>(
+    chunk_writer = std::make_unique<dds::Writer<mact::msg::TransitionBatchPubSubType>>(
         participant, dds::topic_name(prefix, dds::kTransitionsTopic), dds::kTransitionsQos.writer);
   }
   std::vector<std::unique_ptr<EpuckLink>> links(static_cast<std::size_t>(n));
@@ -201,12 +201,17 @@ void GatewayService::run() {
 
   // Chunks wait here for a matched learner (volatile: written before, they
   // would reach no one) or room in the writer's history.
+  // They travel together: every chunk held (up to 64) in one sample.
   std::deque<mact::msg::TransitionChunk> pending;
   std::vector<LabRobotStep> lab_steps;
+  mact::msg::TransitionBatch batch_msg;
   auto flush_chunks = [&] {
-    while (!pending.empty() && chunk_writer->matched_readers() > 0 && chunk_writer->write(pending.front())) {
-      ++counters_.chunks_published;
-      pending.pop_front();
+    while (!pending.empty() && chunk_writer->matched_readers() > 0) {
+      const std::size_t take = std::min<std::size_t>(pending.size(), 64);
+      batch_msg.chunks().assign(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(take));
+      if (!chunk_writer->write(batch_msg)) break;
+      counters_.chunks_published += take;
+      pending.erase(pending.begin(), pending.begin() + static_cast<std::ptrdiff_t>(take));
     }
   };
   auto queue_ready = [&] {

@@ -166,7 +166,7 @@ void LearnerService::run() {
   PolicySelector selector(config_.select_policy, config_.output_dir, resume);
 
   dds::Participant participant(sc.domain);
-  dds::Reader<mact::msg::TransitionChunkPubSubType> chunk_reader(
+  dds::Reader<mact::msg::TransitionBatchPubSubType> chunk_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kTransitionsTopic), dds::kTransitionsQos.reader);
   dds::Reader<mact::msg::BetaPubSubType> beta_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kBetaTopic), dds::kBetaQos.reader);
@@ -175,7 +175,7 @@ void LearnerService::run() {
   dds::TopicWriter<mact::msg::LearnerStatsPubSubType> stats_writer(
       participant, sc.topic_prefix, dds::kLearnerStatsTopic, dds::kStatsQos.writer, sc.ros2_names);
 
-  mact::msg::TransitionChunk chunk_msg;
+  mact::msg::TransitionBatch batch_msg;
   std::deque<common::TransitionChunk> staging;
   std::map<std::uint32_t, std::uint32_t> restarted_actors;  // actor id -> newest incarnation logged
   mact::msg::Policy policy_msg;
@@ -273,20 +273,17 @@ void LearnerService::run() {
                sc.domain);
   publish_policy();  // actors explore with it after their warm-up; late joiners get the newest at once
 
-  // Takes up to `max` chunks DDS holds into staging (decoded; undecodable
-  // ones are counted and dropped). Returns how many it took.
-  auto take_chunks = [&](int max) {
-    int taken = 0;
-    while (taken < max && staging.size() < kStagingMax && chunk_reader.take(chunk_msg)) {
-      ++taken;
-      common::TransitionChunk& chunk = staging.emplace_back();
-      const dds::DecodeStatus decoded = dds::from_msg(chunk_msg, chunk);
-      if (decoded != dds::DecodeStatus::kOk) {
-        staging.pop_back();
-        ++counters_.chunks_undecodable;
-        ++dropped[static_cast<std::size_t>(decoded == dds::DecodeStatus::kBadDims ? common::ChunkStatus::kBadDims
-                                                                                   : common::ChunkStatus::kBadSize)];
-      }
+  // Takes the samples DDS holds into staging, whole (a sample is one actor's
+  // chunks of one step), until `max` chunks are taken; decoded, undecodable
+  // chunks counted and dropped. Returns how many chunks it took.
+  auto take_chunks = [&](std::size_t max) {
+    std::size_t taken = 0;
+    while (taken < max && staging.size() < kStagingMax && chunk_reader.take(batch_msg)) {
+      const dds::BatchDecode decoded = dds::from_msg(batch_msg, staging);
+      taken += decoded.accepted + decoded.bad_dims + decoded.bad_size;
+      counters_.chunks_undecodable += decoded.bad_dims + decoded.bad_size;
+      dropped[static_cast<std::size_t>(common::ChunkStatus::kBadDims)] += decoded.bad_dims;
+      dropped[static_cast<std::size_t>(common::ChunkStatus::kBadSize)] += decoded.bad_size;
     }
     return taken;
   };
@@ -334,7 +331,7 @@ void LearnerService::run() {
     // buffer, and actors pause while staging is above its high-water mark
     // (mact/learner_stats.inserts_waiting). At kStagingMax the learner stops
     // taking and DDS's own backpressure holds the actors.
-    const int taken = take_chunks(256);
+    const std::size_t taken = take_chunks(256);
     while (!staging.empty() && limiter.can_insert()) ingest_front();
     const bool was_waiting = inserts_waiting;
     // Hysteresis: pause above the high-water mark, go on below half of it.

@@ -28,6 +28,13 @@
       <transport_descriptor>
         <transport_id>mact_udp</transport_id>
         <type>UDPv4</type>
+        <!-- 4 MB socket buffers: a transitions sample (~0.24 MB) is 4 datagrams of 64 KB, and at the
+             default 208 KB a burst overflows the receiver and waits for a repair (docs/BENCHMARKS.md:
+             between two namespaces 1.7M transitions/s at the default, 2.2M at 1 MB, 2.4-2.5M at 4 MB).
+             The kernel caps them at net.core.wmem_max / rmem_max (4 MB on the machine measured;
+             Linux's default is 208 KB: raise both with sysctl on each host). -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
         <!-- e.g. <interfaceWhiteList><address>192.168.1.10</address></interfaceWhiteList> -->
       </transport_descriptor>
     </transport_descriptors>
@@ -50,15 +57,17 @@
       </rtps>
     </participant>
 
-    <!-- mact/transitions: reliable, keep-all with bounded resources: nothing is ever dropped. When the
-         learner stops taking chunks (its rate limiter) its reader history fills, the writer's history
-         fills behind it and write() fails at once (max_blocking_time 0): the actor keeps the chunk in
-         its bounded pending queue, steps on while there is room and then waits (backpressure,
-         docs/CLUSTER.md). Short heartbeat so losses are repaired quickly. -->
+    <!-- mact/transitions: reliable, keep-all with bounded resources: nothing is ever dropped. A sample
+         is one actor's chunks of one step (TransitionBatch: 20 chunks, ~0.24 MB, for 2 arenas of 10
+         agents at chunk length 50; at most 64 chunks). When the learner stops taking samples (its
+         rate limiter) its reader history fills, the writer's history fills behind it and write()
+         fails at once (max_blocking_time 0): the actor keeps the sample in its bounded pending
+         queue, steps on while there is room and then waits (backpressure, docs/CLUSTER.md). Short
+         heartbeat so losses are repaired quickly. -->
     <data_writer profile_name="mact_transitions_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -70,7 +79,7 @@
     <data_reader profile_name="mact_transitions_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>1024</max_samples><max_instances>1</max_instances><max_samples_per_instance>1024</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>

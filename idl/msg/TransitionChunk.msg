@@ -2,7 +2,8 @@
 # order, ROS 2 types (msg_matches_idl_test checks it). On DDS the ROS 2
 # type name is mact::msg::dds_::TransitionChunk_. Change the IDL first, then this.
 #
-# Topic mact/transitions: consecutive steps of ONE agent in ONE episode.
+# One chunk of topic mact/transitions (whose samples are TransitionBatch.msg):
+# consecutive steps of ONE agent in ONE episode.
 # Chunked because Fast DDS carries far fewer small reliable samples per second
 # than the actors produce. Steps first_step .. first_step + n - 1, where
 # n = rewards.length(); obs_t+1 of step i is observations[i+1] for i < n-1 and

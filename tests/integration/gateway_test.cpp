@@ -246,7 +246,7 @@ TEST_F(GatewayTest, PublishesTheRobotsTransitionsForALearner) {
   constexpr int kRobots = 5;
   constexpr int kChunkLength = 20;
   dds::Participant participant(kDomain);
-  dds::Reader<mact::msg::TransitionChunkPubSubType> reader(participant, dds::topic_name(dds::kTransitionsTopic),
+  dds::Reader<mact::msg::TransitionBatchPubSubType> reader(participant, dds::topic_name(dds::kTransitionsTopic),
                                                            dds::kTransitionsQos.reader);
   common::ContinuousBufferConfig buffer_config;
   buffer_config.capacity = 200000;
@@ -257,17 +257,17 @@ TEST_F(GatewayTest, PublishesTheRobotsTransitionsForALearner) {
   std::vector<common::TransitionChunk> chunks;
   int undecodable = 0, refused = 0;
   std::map<std::uint32_t, int> terminals;  // agent -> terminal steps
-  mact::msg::TransitionChunk msg;
+  mact::msg::TransitionBatch msg;
   auto poll = [&] {
     while (reader.take(msg)) {
-      common::TransitionChunk chunk;
-      if (dds::from_msg(msg, chunk) != dds::DecodeStatus::kOk) {
-        ++undecodable;
-        continue;
+      std::vector<common::TransitionChunk> decoded;
+      const dds::BatchDecode d = dds::from_msg(msg, decoded);
+      undecodable += static_cast<int>(d.bad_dims + d.bad_size);
+      for (common::TransitionChunk& chunk : decoded) {
+        if (buffer.add_chunk(chunk) != common::ChunkStatus::kAccepted) ++refused;
+        terminals[chunk.agent_id] += chunk.terminals.back();
+        chunks.push_back(std::move(chunk));
       }
-      if (buffer.add_chunk(chunk) != common::ChunkStatus::kAccepted) ++refused;
-      terminals[chunk.agent_id] += chunk.terminals.back();
-      chunks.push_back(std::move(chunk));
     }
   };
 

@@ -237,14 +237,16 @@ mact::msg::TransitionChunk wire_chunk(std::uint32_t obs_dim, std::uint64_t episo
 }
 
 // Must-show (6): a sender of malformed chunks changes nothing but the drop
-// counters: one valid chunk is stored, every bad one is dropped by reason.
+// counters: one valid chunk is stored, every bad one is dropped by reason,
+// also when it travels in one sample with the valid one; an empty sample is
+// counted as one undecodable chunk.
 TEST_F(ServiceTest, MalformedChunksChangeOnlyTheDropCounters) {
   constexpr std::uint32_t kDomain = 62;
   constexpr std::uint32_t kObs = 55;
   Observer observer(kDomain);
   learner(kDomain, {"-n", "1000000"});
   ASSERT_TRUE(observer.poll_until([&] { return observer.newest_version() >= 1; }, seconds(30))) << log("learner");
-  dds::Writer<mact::msg::TransitionChunkPubSubType> writer(observer.participant(),
+  dds::Writer<mact::msg::TransitionBatchPubSubType> writer(observer.participant(),
                                                            dds::topic_name(dds::kTransitionsTopic),
                                                            dds::kTransitionsQos.writer);
   ASSERT_TRUE(writer.wait_for_readers(1, seconds(10)));
@@ -274,18 +276,27 @@ TEST_F(ServiceTest, MalformedChunksChangeOnlyTheDropCounters) {
   }
   for (int k = 0; k < 2; ++k) sent.push_back(wire_chunk(kObs, 1, 10, 1'000'000'000'000ULL));  // never published
   sent.push_back(wire_chunk(kObs, 1, 0, 1));  // the valid chunk again: a duplicate
-  for (const auto& c : sent) ASSERT_TRUE(writer.write(c));
+  // The valid chunk and the three of the wrong dim in one sample, the others one per sample.
+  mact::msg::TransitionBatch batch;
+  batch.chunks().assign(sent.begin(), sent.begin() + 4);
+  ASSERT_TRUE(writer.write(batch));
+  for (std::size_t k = 4; k < sent.size(); ++k) {
+    batch.chunks().assign(1, sent[k]);
+    ASSERT_TRUE(writer.write(batch));
+  }
+  batch.chunks().clear();
+  ASSERT_TRUE(writer.write(batch));  // empty
   ASSERT_TRUE(writer.wait_for_acknowledgments(seconds(10)));
 
   const auto matches = [&] {
     const auto& s = observer.learner();
-    return s && s->chunks_received() == sent.size();
+    return s && s->chunks_received() == sent.size() + 1;
   };
   ASSERT_TRUE(observer.poll_until(matches, seconds(20))) << log("learner");
   const mact::msg::LearnerStats s = *observer.learner();
   EXPECT_EQ(s.buffer_transitions(), 10u);
   EXPECT_EQ(s.dropped_bad_dims(), 4u);
-  EXPECT_EQ(s.dropped_bad_size(), 2u);
+  EXPECT_EQ(s.dropped_bad_size(), 3u);
   EXPECT_EQ(s.dropped_non_finite(), 2u);
   EXPECT_EQ(s.dropped_bad_terminal(), 1u);
   EXPECT_EQ(s.dropped_bad_version(), 2u);

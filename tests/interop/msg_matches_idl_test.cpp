@@ -67,6 +67,11 @@ std::optional<std::string> ros2_type(const std::string& idl_type) {
     if (const auto found = kScalars.find(match[1].str()); found != kScalars.end()) {
       return found->second + "[]";
     }
+    // A sequence of another message of the package (IDL struct names are
+    // CamelCase, as ROS 2 message names): "TransitionChunk[]".
+    if (std::isupper(static_cast<unsigned char>(match[1].str().front()))) {
+      return match[1].str() + "[]";
+    }
   }
   return std::nullopt;
 }
@@ -120,7 +125,7 @@ std::vector<Field> parse_msg(const std::string& msg_text, std::vector<std::strin
   std::vector<Field> fields;
   std::istringstream lines(msg_text);
   std::string line;
-  static const std::regex kField(R"(^\s*([a-z][a-z0-9]*(\[\])?)\s+([a-z][a-z0-9_]*)\s*$)");
+  static const std::regex kField(R"(^\s*([a-z][a-z0-9]*(\[\])?|[A-Z][A-Za-z0-9]*(\[\])?)\s+([a-z][a-z0-9_]*)\s*$)");
   while (std::getline(lines, line)) {
     line = line.substr(0, line.find('#'));
     if (std::all_of(line.begin(), line.end(), [](unsigned char c) { return std::isspace(c); })) {
@@ -131,7 +136,7 @@ std::vector<Field> parse_msg(const std::string& msg_text, std::vector<std::strin
       errors.push_back("not a plain 'type name' field: '" + line + "'");
       continue;
     }
-    fields.push_back({parts[1].str(), parts[3].str()});
+    fields.push_back({parts[1].str(), parts[4].str()});
   }
   return fields;
 }
@@ -223,6 +228,15 @@ TEST(MsgMatchesIdl, ParsersSeeOrderTypeAndNameDifferences) {
   ASSERT_TRUE(nested.has_value());
   EXPECT_EQ(nested->errors.size(), 1u);
   EXPECT_FALSE(parse_idl_struct(idl, "Missing").has_value());
+
+  // A sequence of another message of the package (TransitionBatch's chunks).
+  const auto batch = parse_idl_struct("struct B { sequence<TransitionChunk> chunks; };", "B");
+  ASSERT_TRUE(batch.has_value());
+  EXPECT_TRUE(batch->errors.empty());
+  const std::vector<Field> batch_fields = {{"TransitionChunk[]", "chunks"}};
+  EXPECT_EQ(batch->fields, batch_fields);
+  EXPECT_EQ(parse_msg("TransitionChunk[] chunks  # x\n", errors), batch_fields);
+  EXPECT_NE(parse_msg("TransitionChunk chunks\n", errors), batch_fields);
 }
 
 }  // namespace

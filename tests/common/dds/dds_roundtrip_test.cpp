@@ -161,7 +161,7 @@ std::vector<float> ramp(std::size_t n, float start, float step) {
   return values;
 }
 
-TEST_F(DdsRoundtrip, TransitionChunk) {
+TEST_F(DdsRoundtrip, TransitionBatchOfTwoChunks) {
   constexpr std::uint32_t kObsDim = 7;
   constexpr std::uint32_t kActDim = 2;
   constexpr std::size_t kSteps = 5;
@@ -180,7 +180,18 @@ TEST_F(DdsRoundtrip, TransitionChunk) {
   sent.truncated(true);
   sent.last_next_observation(ramp(kObsDim, 3.5f, -0.25f));
 
-  const auto got = roundtrip<mact::msg::TransitionChunkPubSubType>("transitions", kTransitionsQos, sent);
+  // The topic's sample is a batch: this chunk and a second agent's.
+  mact::msg::TransitionBatch batch;
+  batch.chunks().push_back(sent);
+  batch.chunks().push_back(sent);
+  batch.chunks().back().agent_id(10);
+  batch.chunks().back().truncated(false);
+  const auto got_batch = roundtrip<mact::msg::TransitionBatchPubSubType>("transitions", kTransitionsQos, batch);
+  ASSERT_EQ(got_batch.chunks().size(), 2u);
+  EXPECT_EQ(got_batch.chunks()[1].agent_id(), 10u);
+  EXPECT_FALSE(got_batch.chunks()[1].truncated());
+  EXPECT_EQ(got_batch, batch);
+  const mact::msg::TransitionChunk& got = got_batch.chunks()[0];
   EXPECT_EQ(got.actor_id(), 3u);
   EXPECT_EQ(got.agent_id(), 9u);
   EXPECT_EQ(got.episode_id(), 0x1234'5678'9abcULL);
@@ -518,8 +529,9 @@ TEST_F(DdsRoundtrip, ProfilesGiveTheDesignedQos) {
     std::int32_t max_samples = 0;  ///< writer resource limit where keep-all
   };
   const std::vector<Expected> table = {
-      // Keep-all: nothing dropped, a full history blocks the writer (backpressure).
-      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 256},
+      // Keep-all: nothing dropped, a full history blocks the writer (backpressure);
+      // 64 samples of one actor step each (TransitionBatch).
+      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 64},
       {kPolicyQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kBetaQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kEpisodesQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 256},

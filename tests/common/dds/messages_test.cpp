@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
+#include <vector>
 #include <limits>
 
 namespace mact::common::dds {
@@ -72,6 +74,42 @@ TEST(MessagesTest, RefusesBadDimsAndInconsistentSizes) {
               m.terminals().clear();
             }),
             DecodeStatus::kBadSize);
+}
+
+// A batch sample: good chunks pass in order, a bad one is counted by reason
+// and dropped alone, an empty or oversized batch is refused whole.
+TEST(MessagesTest, BatchDecodesEachChunkAndCountsTheRefusedOnes) {
+  mact::msg::TransitionBatch batch;
+  for (int k = 0; k < 4; ++k) {
+    TransitionChunk c = chunk(3, 5);
+    c.agent_id = static_cast<std::uint32_t>(k);
+    to_msg(c, batch.chunks().emplace_back());
+  }
+  batch.chunks()[1].obs_dim(0);                  // bad dims
+  batch.chunks()[2].rewards().push_back(1.0f);   // bad size
+  std::deque<TransitionChunk> staging(1);        // appended after what is there
+  const BatchDecode d = from_msg(batch, staging);
+  EXPECT_EQ(d.accepted, 2u);
+  EXPECT_EQ(d.bad_dims, 1u);
+  EXPECT_EQ(d.bad_size, 1u);
+  ASSERT_EQ(staging.size(), 3u);
+  EXPECT_EQ(staging[1].agent_id, 0u);
+  EXPECT_EQ(staging[2].agent_id, 3u);
+  EXPECT_EQ(staging[2].obs, chunk(3, 5).obs);
+
+  std::vector<TransitionChunk> out;
+  const BatchDecode empty = from_msg(mact::msg::TransitionBatch{}, out);
+  EXPECT_EQ(empty.accepted + empty.bad_dims, 0u);
+  EXPECT_EQ(empty.bad_size, 1u);
+  mact::msg::TransitionBatch huge;
+  huge.chunks().resize(kMaxWireBatchChunks + 1, batch.chunks()[0]);
+  const BatchDecode too_many = from_msg(huge, out);
+  EXPECT_EQ(too_many.accepted, 0u);
+  EXPECT_EQ(too_many.bad_size, kMaxWireBatchChunks + 1);
+  EXPECT_TRUE(out.empty());
+  huge.chunks().resize(kMaxWireBatchChunks);
+  EXPECT_EQ(from_msg(huge, out).accepted, kMaxWireBatchChunks);
+  EXPECT_EQ(out.size(), kMaxWireBatchChunks);
 }
 
 TEST(MessagesTest, PolicyRoundTripsAndRefusesMismatches) {
