@@ -59,7 +59,10 @@
 
     <!-- mact/transitions: reliable, keep-all with bounded resources: nothing is ever dropped. A sample
          is one actor's chunks of one step (TransitionBatch: 20 chunks, ~0.24 MB, for 2 arenas of 10
-         agents at chunk length 50; at most 64 chunks). When the learner stops taking samples (its
+         agents at chunk length 50; at most 64 chunks). Histories of 16 / 64 samples hold about as
+         many chunks as the 256 / 1024 of one chunk per sample did: more slack lets the actors run
+         ahead while the learner is busy (its first evaluation), then train on that backlog with a
+         policy lag of ~350 versions (docs/BENCHMARKS.md). When the learner stops taking samples (its
          rate limiter) its reader history fills, the writer's history fills behind it and write()
          fails at once (max_blocking_time 0): the actor keeps the sample in its bounded pending
          queue, steps on while there is room and then waits (backpressure, docs/CLUSTER.md). Short
@@ -67,7 +70,7 @@
     <data_writer profile_name="mact_transitions_writer">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>16</max_samples><max_instances>1</max_instances><max_samples_per_instance>16</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>
@@ -79,7 +82,7 @@
     <data_reader profile_name="mact_transitions_reader">
       <topic>
         <historyQos><kind>KEEP_ALL</kind></historyQos>
-        <resourceLimitsQos><max_samples>256</max_samples><max_instances>1</max_instances><max_samples_per_instance>256</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
+        <resourceLimitsQos><max_samples>64</max_samples><max_instances>1</max_instances><max_samples_per_instance>64</max_samples_per_instance><allocated_samples>16</allocated_samples></resourceLimitsQos>
       </topic>
       <qos>
         <durability><kind>VOLATILE</kind></durability>

@@ -530,8 +530,8 @@ TEST_F(DdsRoundtrip, ProfilesGiveTheDesignedQos) {
   };
   const std::vector<Expected> table = {
       // Keep-all: nothing dropped, a full history blocks the writer (backpressure);
-      // 64 samples of one actor step each (TransitionBatch).
-      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 64},
+      // 16 samples of one actor step each (TransitionBatch).
+      {kTransitionsQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 0, 16},
       {kPolicyQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kBetaQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::TRANSIENT_LOCAL_DURABILITY_QOS, 1},
       {kEpisodesQos, fdds::RELIABLE_RELIABILITY_QOS, fdds::VOLATILE_DURABILITY_QOS, 256},
