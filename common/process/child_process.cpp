@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #ifdef __linux__
+#include <sched.h>
 #include <sys/prctl.h>
 #endif
 
@@ -31,6 +32,7 @@ struct ChildFailure {
 };
 constexpr int kStageRedirect = 1;
 constexpr int kStageExec = 2;
+constexpr int kStageAffinity = 3;
 
 std::runtime_error start_error(const ProcessSpec& spec, const std::string& what) {
   const std::string program = spec.argv.empty() ? std::string("(no program)") : spec.argv[0];
@@ -127,9 +129,16 @@ int open_log(const ProcessSpec& spec) {
 
 // Runs in the forked child: only async-signal-safe calls from here on.
 [[noreturn]] void exec_child(const char* program, char* const* argv, char* const* envp, int stdin_fd,
-                             int log_fd, int error_fd, int parent_death_signal, pid_t parent) {
+                             int log_fd, int error_fd, int parent_death_signal, pid_t parent,
+                             const void* cpu_mask) {
   ::setpgid(0, 0);
 #ifdef __linux__
+  if (cpu_mask != nullptr && ::sched_setaffinity(0, sizeof(cpu_set_t), static_cast<const cpu_set_t*>(cpu_mask)) != 0) {
+    const ChildFailure failure{kStageAffinity, errno};
+    const ssize_t written = ::write(error_fd, &failure, sizeof failure);
+    static_cast<void>(written);
+    ::_exit(127);
+  }
   if (parent_death_signal > 0) {
     ::prctl(PR_SET_PDEATHSIG, parent_death_signal);
     // The parent may have died before prctl took effect.
@@ -138,6 +147,7 @@ int open_log(const ProcessSpec& spec) {
 #else
   static_cast<void>(parent_death_signal);
   static_cast<void>(parent);
+  static_cast<void>(cpu_mask);
 #endif
   // The parent's handlers are reset by exec, but ignored signals and the
   // signal mask are inherited: give the program the defaults.
@@ -192,12 +202,27 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
     throw start_error(spec, std::string("pipe: ") + std::strerror(errno));
   }
 
+  // The CPU set is built here: after fork only async-signal-safe calls.
+  const void* cpu_mask = nullptr;
+#ifdef __linux__
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  for (const int cpu : spec.cpus) {
+    if (cpu < 0 || cpu >= CPU_SETSIZE) {
+      throw start_error(spec, "cpu " + std::to_string(cpu) + " out of [0, " + std::to_string(CPU_SETSIZE) + ")");
+    }
+    CPU_SET(static_cast<std::size_t>(cpu), &mask);
+  }
+  if (!spec.cpus.empty()) cpu_mask = &mask;
+#else
+  if (!spec.cpus.empty()) throw start_error(spec, "cpus: CPU affinity is Linux only");
+#endif
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw start_error(spec, std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
     exec_child(program.c_str(), argv.data(), envp.data(), stdin_fd.get(), log_fd.get(),
-               error_write.get(), spec.parent_death_signal, parent);
+               error_write.get(), spec.parent_death_signal, parent, cpu_mask);
   }
   // Both sides call setpgid so the group exists whichever runs first; the
   // parent's call fails harmlessly (EACCES) once the child has exec'd.
@@ -218,6 +243,15 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   if (got != static_cast<ssize_t>(sizeof failure)) throw start_error(spec, "exec status unreadable");
   const std::string reason = std::strerror(failure.error);
   if (failure.stage == kStageRedirect) throw start_error(spec, "redirecting stdio: " + reason);
+  if (failure.stage == kStageAffinity) {
+    std::string cpus;
+    for (const int cpu : spec.cpus) {
+      if (!cpus.empty()) cpus += ',';
+      cpus += std::to_string(cpu);
+    }
+    throw start_error(spec, "setting CPU affinity to {" + cpus + "}: " + reason +
+                                " (cpus must be CPUs this machine has and this process may use)");
+  }
   throw start_error(spec, "exec failed: " + reason);
 }
 

@@ -52,6 +52,9 @@ struct ProcessSpec {
   /// Linux: the signal the child gets when the thread that started it exits;
   /// 0: none. SIGTERM lets a learner write its checkpoint.
   int parent_death_signal = SIGTERM;
+  /// Linux: the CPUs the child (and every thread it starts) may run on, set
+  /// before exec; each in [0, 1024). Empty: this process's own set.
+  std::vector<int> cpus;
 };
 
 /// A started child process. Move-only; the destructor stops (SIGTERM, a short

@@ -15,3 +15,7 @@ discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true}
 # in-process trainer steps them (so the two train on the same data shape).
 actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}
 restart: {policy: on_failure, max_restarts: 3}
+# The learner alone on one CPU, the discriminator and actors on the others:
+# on 2 cores the hot swap's p99 is 1.6-3.1 ms instead of ~5 ms, the training
+# as fast (docs/BENCHMARKS.md, "Hot swap"). No effect on a one-CPU machine.
+pin_learner: true

@@ -1,5 +1,7 @@
 #include "deploy/tools/cluster_config.h"
 
+#include <sched.h>
+
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -19,6 +21,7 @@ void read_role(common::FieldReader& parent, const std::string& key, RoleConfig& 
   reader.read("program", role.program);
   reader.read("extra_args", role.extra_args);
   reader.read("stop_grace_seconds", role.stop_grace_seconds);
+  reader.read("cpus", role.cpus);
   if (enabled) reader.read("enabled", *enabled);
   reader.finish();
 }
@@ -39,6 +42,13 @@ void validate_role(const std::string& context, const RoleConfig& role, bool need
   }
   if (role.program.empty()) throw common::ConfigError(context + ".program: must not be empty");
   common::require_in_range(context, "stop_grace_seconds", role.stop_grace_seconds, 0.0, kMaxSeconds);
+  for (std::size_t i = 0; i < role.cpus.size(); ++i) {
+    common::require(role.cpus[i] >= 0 && role.cpus[i] <= 1023, context, "cpus", role.cpus[i],
+                    "CPU numbers in [0, 1023]");
+    for (std::size_t j = 0; j < i; ++j) {
+      common::require(role.cpus[i] != role.cpus[j], context, "cpus", role.cpus[i], "each CPU once");
+    }
+  }
 }
 
 std::chrono::milliseconds to_milliseconds(double seconds) {
@@ -63,6 +73,7 @@ ChildPlan make_plan(const ClusterConfig& c, const std::string& name, const RoleC
   plan.spec.name = name;
   plan.spec.log_path = (std::filesystem::path(c.output_dir) / "logs" / (name + ".log")).string();
   plan.spec.argv = {program_path(c.bin_dir, role.program)};
+  plan.spec.cpus = role.cpus;
   add_flag(plan.spec.argv, c.flags.config, role.config);
   add_flag(plan.spec.argv, c.flags.domain, std::to_string(c.domain));
   if (c.seed >= 0) add_flag(plan.spec.argv, c.flags.seed, std::to_string(c.seed));
@@ -110,6 +121,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   reader.read("domain", config.domain);
   reader.read("seed", config.seed);
   reader.read("terminate_grace_seconds", config.terminate_grace_seconds);
+  reader.read("pin_learner", config.pin_learner);
   read_role(reader, "learner", config.learner, nullptr);
   read_role(reader, "discriminator", config.discriminator, &config.discriminator_enabled);
 
@@ -119,6 +131,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   actors.read("program", config.actor.program);
   actors.read("extra_args", config.actor.extra_args);
   actors.read("stop_grace_seconds", config.actor.stop_grace_seconds);
+  actors.read("cpus", config.actor.cpus);
   actors.finish();
 
   common::FieldReader restart = reader.child("restart");
@@ -147,7 +160,30 @@ ClusterConfig load_cluster_config(const std::string& path) {
   return config;
 }
 
-std::vector<ChildPlan> plan_children(const ClusterConfig& c) {
+std::vector<int> allowed_cpus() {
+  std::vector<int> cpus;
+#ifdef __linux__
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  if (::sched_getaffinity(0, sizeof mask, &mask) == 0) {
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(static_cast<std::size_t>(cpu), &mask)) cpus.push_back(cpu);
+    }
+  }
+#endif
+  return cpus;
+}
+
+std::vector<ChildPlan> plan_children(const ClusterConfig& c) { return plan_children(c, allowed_cpus()); }
+
+std::vector<ChildPlan> plan_children(const ClusterConfig& config, const std::vector<int>& cpus) {
+  ClusterConfig c = config;
+  if (c.pin_learner && cpus.size() >= 2) {
+    const std::vector<int> rest(cpus.begin(), cpus.end() - 1);
+    if (c.learner.cpus.empty()) c.learner.cpus = {cpus.back()};
+    if (c.discriminator.cpus.empty()) c.discriminator.cpus = rest;
+    if (c.actor.cpus.empty()) c.actor.cpus = rest;
+  }
   std::vector<ChildPlan> plans;
   // Stop order: actors (0) first, so no new transitions arrive while the
   // learner writes its checkpoint; the learner (2) last.

@@ -24,6 +24,9 @@ struct RoleConfig {
   std::vector<std::string> extra_args;
   /// stop_all() waits this long after SIGINT before SIGTERM; seconds, >= 0.
   double stop_grace_seconds = 5.0;
+  /// Linux: the CPUs the role's processes may run on (each in [0, 1023],
+  /// no repeats); empty (the default): the launcher's own set.
+  std::vector<int> cpus;
 };
 
 /// The command-line flags the children are given. Empty: the flag (and its
@@ -49,10 +52,10 @@ struct ClusterConfig {
   /// none given, each child reads its config's own `seed`.
   std::int64_t seed = -1;
 
-  RoleConfig learner{"", "learner/mact_learner", {}, 30.0};
-  RoleConfig discriminator{"", "discriminator/mact_discriminator", {}, 5.0};
+  RoleConfig learner{"", "learner/mact_learner", {}, 30.0, {}};
+  RoleConfig discriminator{"", "discriminator/mact_discriminator", {}, 5.0, {}};
   bool discriminator_enabled = true;
-  RoleConfig actor{"", "actor/mact_actor", {}, 5.0};
+  RoleConfig actor{"", "actor/mact_actor", {}, 5.0, {}};
   /// Actors started, with ids 1..actor_count; in [0, 256].
   int actor_count = 1;
 
@@ -65,6 +68,11 @@ struct ClusterConfig {
   double max_backoff_seconds = 30.0;
   /// After SIGTERM, before SIGKILL, for every child; seconds, >= 0.
   double terminate_grace_seconds = 5.0;
+  /// The learner alone on one CPU (the highest the launcher may use), every
+  /// other child on the rest; a role's own `cpus` wins. With one CPU: no
+  /// pinning. On 2 cores it takes the hot swap's p99 from ~5 ms to 1.6-3.1 ms
+  /// (docs/BENCHMARKS.md, "Hot swap").
+  bool pin_learner = false;
 
   ChildFlags flags;
 
@@ -89,6 +97,12 @@ struct ChildPlan {
 ///   <bin_dir>/<learner.program> -c <learner.config> --domain D [--seed S] -o <output_dir> <extra_args>
 ///   <bin_dir>/<discriminator.program> -c <config> --domain D [--seed S] <extra_args>
 ///   <bin_dir>/<actor.program> -c <config> --domain D [--seed S] --actor-id K <extra_args>
+/// `cpus`: the CPUs the children may be given (pin_learner); the default is
+/// the launcher's own set (sched_getaffinity).
 std::vector<ChildPlan> plan_children(const ClusterConfig& config);
+std::vector<ChildPlan> plan_children(const ClusterConfig& config, const std::vector<int>& cpus);
+
+/// The CPUs this process may run on, ascending (Linux; elsewhere empty).
+std::vector<int> allowed_cpus();
 
 }  // namespace mact::launch

@@ -62,8 +62,14 @@ void ClusterLauncher::start() {
       stop_children(nullptr);
       throw;
     }
-    spdlog::info("started {} (pid {}): {}  [log {}]", plan.spec.name, pid,
-                 command_line(plan.spec.argv), plan.spec.log_path);
+    std::string cpus;
+    for (const int cpu : plan.spec.cpus) {
+      cpus += cpus.empty() ? "  [cpus " : " ";
+      cpus += std::to_string(cpu);
+    }
+    if (!cpus.empty()) cpus += "]";
+    spdlog::info("started {} (pid {}): {}  [log {}]{}", plan.spec.name, pid,
+                 command_line(plan.spec.argv), plan.spec.log_path, cpus);
   }
 }
 

@@ -54,7 +54,13 @@ void print_commands(const mact::launch::ClusterConfig& config) {
   for (const mact::launch::ChildPlan& plan : mact::launch::plan_children(config)) {
     std::cout << plan.spec.name << ":";
     for (const std::string& arg : plan.spec.argv) std::cout << " " << arg;
-    std::cout << "  > " << plan.spec.log_path << "\n";
+    std::cout << "  > " << plan.spec.log_path;
+    if (!plan.spec.cpus.empty()) {
+      std::cout << "  (cpus";
+      for (const int cpu : plan.spec.cpus) std::cout << " " << cpu;
+      std::cout << ")";
+    }
+    std::cout << "\n";
   }
 }
 

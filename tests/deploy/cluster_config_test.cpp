@@ -146,6 +146,48 @@ TEST_F(ClusterConfigTest, BadValuesNameTheField) {
   EXPECT_EQ(error_of(roles()), "") << "the base config is valid";
 }
 
+// cpus: per role, handed to every process of the role; bad sets name the field.
+TEST_F(ClusterConfigTest, CpusReachTheirRolesProcesses) {
+  const ClusterConfig config = load_cluster_config(write(
+      "learner: {config: " + kFakeConfigs + "/learner.yaml, cpus: [0]}\n" +
+      "discriminator: {config: " + kFakeConfigs + "/discriminator.yaml, cpus: [1]}\n" +
+      "actors: {count: 2, config: " + kFakeConfigs + "/actor.yaml, cpus: [1, 3]}\n"));
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{0});
+  EXPECT_EQ(plans[1].spec.cpus, std::vector<int>{1});
+  EXPECT_EQ(plans[2].spec.cpus, (std::vector<int>{1, 3}));
+  EXPECT_EQ(plans[3].spec.cpus, (std::vector<int>{1, 3}));
+  EXPECT_TRUE(plan_children(load_cluster_config(write(roles())))[0].spec.cpus.empty()) << "default: not pinned";
+  std::string message = error_of("learner: {config: " + kFakeConfigs + "/learner.yaml, cpus: [-1]}\n" +
+                                 "discriminator: {enabled: false}\nactors: {count: 0}\n");
+  EXPECT_NE(message.find("cluster.yaml.learner.cpus = -1"), std::string::npos) << message;
+  message = error_of("learner: {config: " + kFakeConfigs + "/learner.yaml}\ndiscriminator: {enabled: false}\n" +
+                     "actors: {count: 1, config: " + kFakeConfigs + "/actor.yaml, cpus: [1, 1]}\n");
+  EXPECT_NE(message.find("cluster.yaml.actors.cpus = 1"), std::string::npos) << message;
+  EXPECT_NE(message.find("each CPU once"), std::string::npos) << message;
+}
+
+// pin_learner: the learner alone on the last CPU, the rest for the others;
+// a role's own cpus win; one CPU: nothing pinned.
+TEST_F(ClusterConfigTest, PinLearnerGivesTheLearnerACpuOfItsOwn) {
+  ClusterConfig config = load_cluster_config(write(roles() + "pin_learner: true\n"));
+  std::vector<ChildPlan> plans = plan_children(config, {0, 1, 2, 3});
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{3});
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(plans[k].spec.cpus, (std::vector<int>{0, 1, 2})) << k;
+  plans = plan_children(config, {5});
+  for (const ChildPlan& p : plans) EXPECT_TRUE(p.spec.cpus.empty()) << p.spec.name;
+  config.actor.cpus = {7};
+  plans = plan_children(config, {0, 1});
+  EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{1});
+  EXPECT_EQ(plans[1].spec.cpus, std::vector<int>{0});
+  EXPECT_EQ(plans[2].spec.cpus, std::vector<int>{7});
+  config.pin_learner = false;
+  EXPECT_TRUE(plan_children(config, {0, 1})[0].spec.cpus.empty());
+  EXPECT_FALSE(allowed_cpus().empty()) << "this process runs somewhere";
+}
+
 TEST_F(ClusterConfigTest, NoActorsNeedNoActorConfig) {
   const ClusterConfig config = load_cluster_config(write(
       "learner: {config: " + kFakeConfigs + "/learner.yaml}\n"

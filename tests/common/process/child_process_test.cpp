@@ -154,6 +154,34 @@ TEST(ChildProcessTest, EnvironmentAndLogFile) {
   EXPECT_EQ(count_of(text, "to-stderr\n"), 2) << text;
 }
 
+#ifdef __linux__
+// spec.cpus pins the child (and what it starts) before exec; an impossible
+// set is refused in the parent with the reason.
+TEST(ChildProcessTest, CpusPinTheChild) {
+  ScratchDir dir("mact_process_test");
+  const std::string log = dir.file("cpus.log");
+  ProcessSpec spec = shell("pinned", "grep Cpus_allowed_list /proc/self/status", log);
+  spec.cpus = {0};
+  ChildProcess child = ChildProcess::start(spec);
+  const std::optional<int> status = child.wait_for_exit(seconds(10));
+  ASSERT_TRUE(status.has_value());
+  EXPECT_TRUE(exited_cleanly(*status)) << describe_status(*status);
+  const std::string text = read_file(log);
+  EXPECT_NE(text.find("Cpus_allowed_list:\t0\n"), std::string::npos) << text;
+
+  spec.cpus = {1000};  // no such CPU here
+  try {
+    ChildProcess never = ChildProcess::start(spec);
+    ADD_FAILURE() << "started on CPU 1000";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("pinned"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("CPU affinity to {1000}"), std::string::npos) << e.what();
+  }
+  spec.cpus = {-1};
+  EXPECT_THROW(ChildProcess::start(spec), std::runtime_error);
+}
+#endif
+
 TEST(ChildProcessTest, EnvironmentOverridesTheParents) {
   ScratchDir dir("mact_process_test");
   const std::string log = dir.file("log");
