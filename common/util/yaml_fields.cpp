@@ -11,11 +11,18 @@ namespace {
 YAML::Node parse_yaml_file(const std::string& path) {
   std::ifstream file(path);
   if (!file) throw ConfigError(path + ": cannot open file");
+  YAML::Node node;
   try {
-    return YAML::Load(file);
+    node = YAML::Load(file);
   } catch (const YAML::Exception& e) {
     throw ConfigError(path + ": YAML parse error: " + e.what());
   }
+  // An empty file (or one of comments only) would run every default without
+  // a word; `{}` says so on purpose.
+  if (!node || node.IsNull()) {
+    throw ConfigError(path + ": empty (no keys); write {} to mean \"all defaults\"");
+  }
+  return node;
 }
 
 }  // namespace

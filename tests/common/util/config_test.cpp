@@ -120,4 +120,20 @@ TEST_F(OverlayTest, LoopsAndBadBasesAreErrors) {
   EXPECT_THROW(load_yaml_file(write("e.yaml", "base: " + write("list.yaml", "[1, 2]\n") + "\n")), ConfigError);
 }
 
+// An empty file is a mistake (it would run every default silently), also as a
+// base; `{}` means "all defaults" on purpose.
+TEST_F(OverlayTest, AnEmptyFileIsAnErrorNamingIt) {
+  for (const std::string text : {"", "\n", "# only a comment\n"}) {
+    const std::string path = write("empty.yaml", text);
+    try {
+      load_yaml_file(path);
+      ADD_FAILURE() << "accepted '" << text << "'";
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find(path + ": empty"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(load_yaml_file(write("over_empty.yaml", "base: " + dir_.file("empty.yaml") + "\nx: 1\n")), ConfigError);
+  EXPECT_TRUE(load_yaml_file(write("braces.yaml", "{}\n")).IsMap());
+}
+
 }  // namespace mact::common

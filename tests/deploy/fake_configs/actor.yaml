@@ -1,1 +1,2 @@
 # Placeholder actor config for tests/deploy/launch_test.cpp (the fake actor ignores it).
+{}

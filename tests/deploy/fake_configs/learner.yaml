@@ -1,1 +1,2 @@
 # Placeholder learner config for tests/deploy/launch_test.cpp (the fake learner ignores it).
+{}
