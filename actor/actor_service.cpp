@@ -138,14 +138,17 @@ void ActorService::run() {
   // full, or no learner is matched: written then, they would reach no one).
   // Each holds the chunks ready after one step (at most kMaxSampleChunks).
   std::deque<mact::msg::TransitionBatch> pending;
-  std::size_t pending_chunks = 0;
+  auto pending_chunks = [&] {
+    std::size_t n = 0;
+    for (const mact::msg::TransitionBatch& batch : pending) n += batch.chunks().size();
+    return n;
+  };
   // Queues the chunks of one step as one sample (or several, if very many).
   auto enqueue = [&](const std::vector<common::TransitionChunk>& chunks) {
     for (std::size_t i = 0; i < chunks.size(); ++i) {
       if (i % kMaxSampleChunks == 0) pending.emplace_back().chunks().reserve(std::min(kMaxSampleChunks, chunks.size() - i));
       dds::to_msg(chunks[i], pending.back().chunks().emplace_back());
     }
-    pending_chunks += chunks.size();
   };
   // The learner asks actors to pause while its staging is above its
   // high-water mark (mact/learner_stats.inserts_waiting); a pause older than
@@ -171,7 +174,6 @@ void ActorService::run() {
         ++counters_.chunks_published;
         counters_.transitions_published += chunk.rewards().size();
       }
-      pending_chunks -= pending.front().chunks().size();
       pending.pop_front();
     }
   };
@@ -252,7 +254,7 @@ void ActorService::run() {
     // While the learner asks for a pause, step no further either (what would
     // be stepped now would reach it only later, with a larger policy lag);
     // the benchmark's synthetic chunks only stop at kMaxPendingChunks.
-    if (pending_chunks >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
+    if (pending_chunks() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
       // Wait 1 ms (a slot frees as soon as the learner takes a chunk), but
       // wake at once for a new policy (hot swap latency).
@@ -322,7 +324,7 @@ void ActorService::run() {
     flush();
     if (!pending.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending_chunks);
+  if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending_chunks());
   chunk_writer.wait_for_acknowledgments(std::chrono::seconds(2));
   episode_writer.plain().wait_for_acknowledgments(std::chrono::seconds(1));
   spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}",

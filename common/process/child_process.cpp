@@ -244,12 +244,7 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   const std::string reason = std::strerror(failure.error);
   if (failure.stage == kStageRedirect) throw start_error(spec, "redirecting stdio: " + reason);
   if (failure.stage == kStageAffinity) {
-    std::string cpus;
-    for (const int cpu : spec.cpus) {
-      if (!cpus.empty()) cpus += ',';
-      cpus += std::to_string(cpu);
-    }
-    throw start_error(spec, "setting CPU affinity to {" + cpus + "}: " + reason +
+    throw start_error(spec, "setting CPU affinity to {" + cpu_list(spec.cpus) + "}: " + reason +
                                 " (cpus must be CPUs this machine has and this process may use)");
   }
   throw start_error(spec, "exec failed: " + reason);
@@ -370,6 +365,15 @@ std::string describe_status(int wait_status) {
            (WCOREDUMP(wait_status) ? ", core dumped" : "");
   }
   return "wait status " + std::to_string(wait_status);
+}
+
+std::string cpu_list(const std::vector<int>& cpus) {
+  std::string text;
+  for (const int cpu : cpus) {
+    if (!text.empty()) text += ',';
+    text += std::to_string(cpu);
+  }
+  return text;
 }
 
 std::string signal_name(int signal_number) {

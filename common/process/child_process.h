@@ -117,4 +117,7 @@ std::string describe_status(int wait_status);
 /// "SIGINT", "SIGKILL", ...; "signal N" for others.
 std::string signal_name(int signal_number);
 
+/// A CPU set for messages: "0,2,3" ("" when empty).
+std::string cpu_list(const std::vector<int>& cpus);
+
 }  // namespace mact::process

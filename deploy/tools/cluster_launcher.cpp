@@ -62,12 +62,7 @@ void ClusterLauncher::start() {
       stop_children(nullptr);
       throw;
     }
-    std::string cpus;
-    for (const int cpu : plan.spec.cpus) {
-      cpus += cpus.empty() ? "  [cpus " : " ";
-      cpus += std::to_string(cpu);
-    }
-    if (!cpus.empty()) cpus += "]";
+    const std::string cpus = plan.spec.cpus.empty() ? "" : "  [cpus " + process::cpu_list(plan.spec.cpus) + "]";
     spdlog::info("started {} (pid {}): {}  [log {}]{}", plan.spec.name, pid,
                  command_line(plan.spec.argv), plan.spec.log_path, cpus);
   }

@@ -55,11 +55,7 @@ void print_commands(const mact::launch::ClusterConfig& config) {
     std::cout << plan.spec.name << ":";
     for (const std::string& arg : plan.spec.argv) std::cout << " " << arg;
     std::cout << "  > " << plan.spec.log_path;
-    if (!plan.spec.cpus.empty()) {
-      std::cout << "  (cpus";
-      for (const int cpu : plan.spec.cpus) std::cout << " " << cpu;
-      std::cout << ")";
-    }
+    if (!plan.spec.cpus.empty()) std::cout << "  (cpus " << mact::process::cpu_list(plan.spec.cpus) << ")";
     std::cout << "\n";
   }
 }
