@@ -1,14 +1,16 @@
 # learner/: SAC update, continuous-transition buffer and mixup.
 # Each engineer edits only their own source lines.
 add_library(mact_learner
-  # SAC update
+  # SAC update (and its optional helper thread for the second critic)
   sac.cpp
+  update_helper.cpp
   # the learner step: ingest chunks, update, versioned policy
   learner_core.cpp
 )
 add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim PRIVATE mact_warnings)
+find_package(Threads REQUIRED)
+target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim Threads::Threads PRIVATE mact_warnings)
 
 # In-process trainer: the rollout, the learner step and the discriminator step
 # (common/rollout, learner/, common/energy) wired in one process.
@@ -41,7 +43,7 @@ target_link_libraries(mact_ppo INTERFACE mact::local_trainer)
 add_library(mact_learner_service learner_service.cpp rate_limiter.cpp)
 add_library(mact::learner_service ALIAS mact_learner_service)
 target_link_libraries(mact_learner_service PUBLIC mact::local_trainer mact::dds_messages spdlog::spdlog
-  PRIVATE mact_warnings)
+  PRIVATE mact::process mact_warnings)
 add_executable(mact_learner_process learner_main.cpp)
 set_target_properties(mact_learner_process PROPERTIES OUTPUT_NAME mact_learner)
 target_link_libraries(mact_learner_process PRIVATE mact::learner_service CLI11::CLI11 mact_warnings)

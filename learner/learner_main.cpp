@@ -4,6 +4,7 @@
 
 #include <csignal>
 #include <iostream>
+#include <vector>
 
 #include "common/dds/profiles.h"
 #include "common/util/config_error.h"
@@ -26,6 +27,8 @@ int main(int argc, char** argv) {
   std::int64_t domain = -1, env_steps = -1, seed = -1, eval_every = -1, checkpoint_every = -1;
   bool ros2_names = false;
   double updates_per_env_step = -1.0;
+  int update_threads = -1;
+  std::vector<int> helper_cpus;
   app.add_option("-c,--config", config_path, "training YAML, one stage (a staged file such as train_10.yaml runs through mact_launch or mact_train)")->capture_default_str();
   app.add_option("-o,--out", output_dir, "override: output folder");
   app.add_option("-a,--algorithm", algorithm, "override: sac | mact");
@@ -35,6 +38,8 @@ int main(int argc, char** argv) {
   app.add_option("--eval-every", eval_every, "override: env steps between evaluations");
   app.add_option("--checkpoint-every", checkpoint_every, "override: updates between checkpoints (service.checkpoint_every)");
   app.add_option("--updates-per-env-step", updates_per_env_step, "override: SAC updates per env step (the rate limiter's target)");
+  app.add_option("--update-threads", update_threads, "override: threads per SAC update, 1 or 2 (0: 2 if this process may use more than one CPU; service.update_threads)");
+  app.add_option("--helper-cpus", helper_cpus, "override: CPUs of the update's helper thread, e.g. 0 or 0,2 (service.update_helper_cpus)")->delimiter(',');
   app.add_flag("--ros2-names", ros2_names, "override: also publish stats under ROS 2 names (service.ros2_names)");
   CLI11_PARSE(app, argc, argv);
   try {
@@ -48,6 +53,8 @@ int main(int argc, char** argv) {
     if (checkpoint_every >= 0) config.service.checkpoint_every = static_cast<int>(checkpoint_every);
     if (ros2_names) config.service.ros2_names = true;
     if (updates_per_env_step > 0) config.updates_per_env_step = updates_per_env_step;
+    if (update_threads >= 0) config.service.update_threads = update_threads;
+    if (!helper_cpus.empty()) config.service.update_helper_cpus = helper_cpus;
     config.validate();
     mact::common::dds::load_profiles(mact::common::dds::default_profiles_path());
     mact::learner::LearnerService service(config);

@@ -1,5 +1,7 @@
 #include "learner/learner_service.h"
 
+#include <sched.h>
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
 #include "common/nn/serialization.h"
+#include "common/process/child_process.h"
 #include "common/policy/learned_policy.h"
 #include "common/rollout/evaluation.h"
 #include "common/sim/arena.h"
@@ -105,6 +108,18 @@ LearnerState load_service_checkpoint(const std::string& path, LearnerCore& core)
   return s;
 }
 
+// service.update_threads, with 0 (auto) resolved: a helper thread pays off
+// only where it can run beside the caller.
+int resolve_update_threads(const common::dds::ServiceConfig& sc) {
+  if (sc.update_threads != 0) return sc.update_threads;
+  if (!sc.update_helper_cpus.empty()) return 2;
+#ifdef __linux__
+  cpu_set_t mask;
+  if (::sched_getaffinity(0, sizeof(mask), &mask) == 0) return CPU_COUNT(&mask) >= 2 ? 2 : 1;
+#endif
+  return 1;
+}
+
 }  // namespace
 
 std::string LearnerService::checkpoint_path(const std::string& output_dir) {
@@ -125,6 +140,18 @@ void LearnerService::run() {
   constexpr int kAct = common::Arena::kActionDim;
 
   LearnerCore core(config_.learner_core_config(), probe.obs_spec(), obs_dim, kAct, common::derive_seed(config_.seed, 2));
+  const int update_threads = resolve_update_threads(sc);
+  if (update_threads == 2) {
+    const std::string refused = core.sac().set_update_threads(2, sc.update_helper_cpus);
+    if (!refused.empty()) {
+      spdlog::warn("learner: the update's helper thread runs unpinned: CPUs {{{}}} refused: {}",
+                   process::cpu_list(sc.update_helper_cpus), refused);
+    }
+  }
+  spdlog::info("learner: {} thread(s) per update{}", update_threads,
+               update_threads == 2 && !sc.update_helper_cpus.empty()
+                   ? ", the helper on CPUs {" + process::cpu_list(sc.update_helper_cpus) + "}"
+                   : std::string());
   common::Rng rng(common::derive_seed(config_.seed, 4));
   // The limiter counts env steps (steps of one arena, EnvStepCounter), as the
   // in-process trainer does: updates_per_env_step updates per arena step

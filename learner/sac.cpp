@@ -1,3 +1,11 @@
+// GCC 12 with -march=native on an AVX-512 machine reports a false
+// -Wuninitialized inside its own avx512fintrin.h (the _mm512_undefined_*
+// operand of masked intrinsics) where Eigen's vectorised exp/log in
+// sample_actions() is instantiated out of line. It must be off where that
+// header is first included, i.e. before everything.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wuninitialized"
+#endif
 #include "learner/sac.h"
 
 #include <algorithm>
@@ -10,6 +18,7 @@
 #include "common/check.h"
 #include "common/nn/serialization.h"
 #include "common/util/config_error.h"
+#include "learner/update_helper.h"
 
 namespace mact::learner {
 
@@ -111,11 +120,17 @@ Sac::Sac(int obs_dim, int act_dim, const SacConfig& config, std::uint64_t seed)
     m->resize(b, act_dim);
   }
   grad_q_out_.resize(b, 1);
+  grad_q_out_2_.resize(b, 1);
+  q1_is_min_.resize(b);
   grad_head_.resize(b, 2 * act_dim);
   log_prob_.resize(b);
   next_log_prob_.resize(b);
   target_q_.resize(b);
 }
+
+Sac::~Sac() = default;
+Sac::Sac(Sac&&) noexcept = default;
+Sac& Sac::operator=(Sac&&) noexcept = default;
 
 float Sac::alpha() const { return std::exp(log_alpha_); }
 
@@ -165,7 +180,9 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
              batch.action.cols() == act_dim_ && batch.reward.size() == b &&
              batch.terminal.size() == b)
       << "batch shapes do not match obs_dim " << obs_dim_ << ", act_dim " << act_dim_;
-  const float inv_b = 1.0f / static_cast<float>(b);
+  batch_ = &batch;
+  inv_b_ = 1.0f / static_cast<float>(b);
+  const float inv_b = inv_b_;
   const float alpha_now = alpha();
   const Mlp& actor_net = actor_.network();
   SacStats stats;
@@ -174,14 +191,16 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   // ---- target y = r + gamma (1 - d) (min Qtarg(s', a') - alpha log pi(a'|s')) ----
   actor_net.forward(batch.next_obs, actor_next_ws_);
   sample_actions(actor_next_ws_.output(), next_action_, next_log_prob_, false);
-  q1_target_.forward(batch.next_obs, next_action_, q1_target_ws_);
-  q2_target_.forward(batch.next_obs, next_action_, q2_target_ws_);
+  run_phase(kTargetQ);
   target_q_ = batch.reward.array() +
               config_.gamma * (1.0f - batch.terminal.array()) *
                   (q1_target_ws_.output().col(0).array().min(q2_target_ws_.output().col(0).array()) -
                    alpha_now * next_log_prob_.array());
 
-  // ---- policy sample at s (kept for the actor step) and the alpha step ----
+  // ---- critics: 0.5 sum_k mean (Q_k - y)^2, each critic's step and Polyak
+  // update (its target is not used again in this update) ----
+  if (helper_) helper_->start(&Sac::run_job, this, kCriticStep);
+  // Meanwhile: the policy sample at s (kept for the actor step) and the alpha step.
   actor_net.forward(batch.obs, actor_ws_);
   sample_actions(actor_ws_.output(), action_pi_, log_prob_, true);
   stats.entropy = -log_prob_.mean();
@@ -190,38 +209,25 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   log_alpha_vector_[0] = log_alpha_;
   common::adam_step(alpha_adam_config_, alpha_adam_, log_alpha_vector_, grad_alpha_);
   log_alpha_ = log_alpha_vector_[0];
-
-  // ---- critics: 0.5 sum_k mean (Q_k - y)^2 ----
-  q1_.forward(batch.obs, batch.action, q1_ws_);
-  q2_.forward(batch.obs, batch.action, q2_ws_);
-  {
-    const auto q1 = q1_ws_.output().col(0).array();
-    const auto q2 = q2_ws_.output().col(0).array();
-    stats.mean_q = 0.5f * (q1.mean() + q2.mean());
-    stats.critic_loss =
-        0.5f * ((q1 - target_q_.array()).square().mean() + (q2 - target_q_.array()).square().mean());
-    grad_q_out_.col(0) = (q1 - target_q_.array()) * inv_b;
-    q1_.backward(batch.obs, batch.action, grad_q_out_, q1_ws_, &grad_q1_, nullptr, nullptr);
-    grad_q_out_.col(0) = (q2 - target_q_.array()) * inv_b;
-    q2_.backward(batch.obs, batch.action, grad_q_out_, q2_ws_, &grad_q2_, nullptr, nullptr);
+  critic_half(kCriticStep, 0);
+  if (helper_) {
+    helper_->wait();
+  } else {
+    critic_half(kCriticStep, 1);
   }
-  common::adam_step(critic_adam_config_, q1_adam_, q1_.parameters(), grad_q1_);
-  common::adam_step(critic_adam_config_, q2_adam_, q2_.parameters(), grad_q2_);
+  stats.mean_q = 0.5f * (q_mean_[0] + q_mean_[1]);
+  stats.critic_loss = 0.5f * (q_sq_err_[0] + q_sq_err_[1]);
 
   // ---- actor: mean (alpha log pi - min_k Q_k(s, a~)), critics after their step ----
-  q1_.forward(batch.obs, action_pi_, q1_ws_);
-  q2_.forward(batch.obs, action_pi_, q2_ws_);
+  run_phase(kActorLossForward);
   {
     const auto q1 = q1_ws_.output().col(0).array();
     const auto q2 = q2_ws_.output().col(0).array();
-    const auto q1_is_min = (q1 <= q2).cast<float>();
-    stats.actor_loss = (alpha_now * log_prob_.array() - q1.min(q2)).mean();
     // Only the minimising critic gets a gradient (torch.min semantics; ties go to Q1).
-    grad_q_out_.col(0) = -inv_b * q1_is_min;
-    q1_.backward(batch.obs, action_pi_, grad_q_out_, q1_ws_, nullptr, nullptr, &grad_action_1_);
-    grad_q_out_.col(0) = -inv_b * (1.0f - q1_is_min);
-    q2_.backward(batch.obs, action_pi_, grad_q_out_, q2_ws_, nullptr, nullptr, &grad_action_2_);
+    q1_is_min_ = (q1 <= q2).cast<float>();
+    stats.actor_loss = (alpha_now * log_prob_.array() - q1.min(q2)).mean();
   }
+  run_phase(kActorLossBackward);
   {
     const int a = act_dim_;
     // dL/du = alpha/B * dlogpi/du + dL/da * (1 - tanh^2 u), dlogpi/du = 2 tanh(u)
@@ -237,12 +243,67 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   }
   actor_net.backward(batch.obs, grad_head_, actor_ws_, &grad_actor_);
   common::adam_step(actor_adam_config_, actor_adam_, actor_.network().parameters(), grad_actor_);
-
-  // ---- targets ----
-  common::polyak_update(q1_.parameters(), q1_target_.parameters(), config_.tau);
-  common::polyak_update(q2_.parameters(), q2_target_.parameters(), config_.tau);
+  batch_ = nullptr;
   ++update_count_;
   return stats;
+}
+
+void Sac::critic_half(int phase, int k) {
+  const common::TransitionBatch& batch = *batch_;
+  Mlp& q = k == 0 ? q1_ : q2_;
+  common::MlpWorkspace& ws = k == 0 ? q1_ws_ : q2_ws_;
+  RowMatrix& grad_out = k == 0 ? grad_q_out_ : grad_q_out_2_;
+  switch (phase) {
+    case kTargetQ:
+      (k == 0 ? q1_target_ : q2_target_).forward(batch.next_obs, next_action_, k == 0 ? q1_target_ws_ : q2_target_ws_);
+      return;
+    case kCriticStep: {
+      q.forward(batch.obs, batch.action, ws);
+      const auto qk = ws.output().col(0).array();
+      q_mean_[k] = qk.mean();
+      q_sq_err_[k] = (qk - target_q_.array()).square().mean();
+      grad_out.col(0) = (qk - target_q_.array()) * inv_b_;
+      Eigen::VectorXf& grad = k == 0 ? grad_q1_ : grad_q2_;
+      q.backward(batch.obs, batch.action, grad_out, ws, &grad, nullptr, nullptr);
+      common::adam_step(critic_adam_config_, k == 0 ? q1_adam_ : q2_adam_, q.parameters(), grad);
+      common::polyak_update(q.parameters(), (k == 0 ? q1_target_ : q2_target_).parameters(), config_.tau);
+      return;
+    }
+    case kActorLossForward:
+      q.forward(batch.obs, action_pi_, ws);
+      return;
+    case kActorLossBackward:
+      if (k == 0) {
+        grad_out.col(0) = -inv_b_ * q1_is_min_.array();
+      } else {
+        grad_out.col(0) = -inv_b_ * (1.0f - q1_is_min_.array());
+      }
+      q.backward(batch.obs, action_pi_, grad_out, ws, nullptr, nullptr, k == 0 ? &grad_action_1_ : &grad_action_2_);
+      return;
+    default:
+      MACT_CHECK(false) << "unknown update phase " << phase;
+  }
+}
+
+void Sac::run_phase(int phase) {
+  if (helper_) helper_->start(&Sac::run_job, this, phase);
+  critic_half(phase, 0);
+  if (helper_) {
+    helper_->wait();
+  } else {
+    critic_half(phase, 1);
+  }
+}
+
+void Sac::run_job(void* self, int phase) { static_cast<Sac*>(self)->critic_half(phase, 1); }
+
+std::string Sac::set_update_threads(int threads, const std::vector<int>& helper_cpus) {
+  MACT_CHECK(threads == 1 || threads == 2) << "update threads " << threads << ", expected 1 or 2";
+  helper_.reset();
+  if (threads == 1) return "";
+  Eigen::initParallel();
+  helper_ = std::make_unique<UpdateHelper>(helper_cpus);
+  return helper_->affinity_error();
 }
 
 double Sac::gemm_flops_per_update(int obs_dim, int act_dim, const std::vector<int>& hidden_sizes,

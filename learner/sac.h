@@ -18,9 +18,14 @@
 /// every agent's transitions go into the batches.
 ///
 /// All buffers are allocated at construction for config.batch_size; update()
-/// with that batch size allocates nothing. Single-threaded; not thread-safe.
+/// with that batch size allocates nothing. Not thread-safe: one caller. With
+/// set_update_threads(2) an update runs the second critic's half (its target,
+/// its step, its pass for the actor loss) on a helper thread
+/// (learner/update_helper.h) while the caller does the rest; the two halves
+/// share no data they write, so the result is bit-identical to one thread.
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +37,8 @@
 #include "common/replay/transition_batch.h"
 
 namespace mact::learner {
+
+class UpdateHelper;
 
 /// SAC hyper-parameters. Defaults are the paper's / SB3's.
 struct SacConfig {
@@ -69,6 +76,15 @@ class Sac {
   /// obs_dim, act_dim >= 1; config is validated (ConfigError). All randomness
   /// (initialisation, policy noise) comes from an Rng seeded with `seed`.
   Sac(int obs_dim, int act_dim, const SacConfig& config, std::uint64_t seed);
+  ~Sac();
+  Sac(Sac&&) noexcept;
+  Sac& operator=(Sac&&) noexcept;
+
+  /// 1: update() on the calling thread (the default); 2: with a helper thread
+  /// on `helper_cpus` (empty: the caller's CPU set), same results. Returns
+  /// why the CPU set was not applied (the helper then runs unpinned), or "".
+  std::string set_update_threads(int threads, const std::vector<int>& helper_cpus = {});
+  int update_threads() const { return helper_ ? 2 : 1; }
 
   /// One gradient step of critics, actor and alpha, then the Polyak update.
   /// batch: obs/next_obs batch x obs_dim, action batch x act_dim in [-1, 1],
@@ -121,6 +137,13 @@ class Sac {
  private:
   void sample_actions(const common::RowMatrix& head, common::RowMatrix& action,
                       Eigen::VectorXf& log_prob, bool keep_for_backward);
+  // The halves of update(): critic k's share of each phase. Job k = 1 is what
+  // the helper runs when there is one (run_job); the caller runs k = 0 first
+  // and k = 1 after it when there is none.
+  enum Phase : int { kTargetQ = 0, kCriticStep = 1, kActorLossForward = 2, kActorLossBackward = 3 };
+  void critic_half(int phase, int k);
+  void run_phase(int phase);  // both halves, in parallel with a helper
+  static void run_job(void* self, int phase);
 
   int obs_dim_;
   int act_dim_;
@@ -144,6 +167,15 @@ class Sac {
   common::RowMatrix grad_q_out_, grad_action_1_, grad_action_2_, grad_head_;
   Eigen::VectorXf log_prob_, next_log_prob_, target_q_;
   Eigen::VectorXf grad_actor_, grad_q1_, grad_q2_, grad_alpha_, log_alpha_vector_;
+  // Per update: its batch, 1 / batch, and each critic's mean Q and squared error.
+  const common::TransitionBatch* batch_ = nullptr;
+  float inv_b_ = 0.0f;
+  common::RowMatrix grad_q_out_2_;
+  float q_mean_[2] = {0.0f, 0.0f};
+  float q_sq_err_[2] = {0.0f, 0.0f};
+  Eigen::VectorXf q1_is_min_;
+
+  std::unique_ptr<UpdateHelper> helper_;
 };
 
 }  // namespace mact::learner

@@ -17,6 +17,15 @@ void ServiceConfig::validate() const {
   require_positive(c, "stats_period", stats_period);
   require_positive(c, "beta_period", beta_period);
   require_positive(c, "discriminator_steps_per_second", discriminator_steps_per_second);
+  require(update_threads >= 0 && update_threads <= 2, c, "update_threads", update_threads, "0 (auto), 1 or 2");
+  for (std::size_t i = 0; i < update_helper_cpus.size(); ++i) {
+    require(update_helper_cpus[i] >= 0 && update_helper_cpus[i] <= 1023, c, "update_helper_cpus",
+            update_helper_cpus[i], "CPU numbers in [0, 1023]");
+    for (std::size_t j = 0; j < i; ++j) {
+      require(update_helper_cpus[i] != update_helper_cpus[j], c, "update_helper_cpus", update_helper_cpus[i],
+              "each CPU once");
+    }
+  }
 }
 
 void mark_trainer_keys(FieldReader& root) {
@@ -45,6 +54,8 @@ ServiceConfig read_service_config(FieldReader& parent) {
   r.read("stats_period", config.stats_period);
   r.read("beta_period", config.beta_period);
   r.read("discriminator_steps_per_second", config.discriminator_steps_per_second);
+  r.read("update_threads", config.update_threads);
+  r.read("update_helper_cpus", config.update_helper_cpus);
   r.finish();
   config.validate();
   return config;

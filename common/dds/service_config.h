@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "common/util/yaml_fields.h"
 
@@ -34,7 +35,16 @@ struct ServiceConfig {
   double beta_period = 1.0;            ///< discriminator: seconds between mact/beta samples, > 0
   /// discriminator: energy-model steps per second of wall time at most (> 0);
   /// the in-process trainer does one per discriminator_every updates.
-  double discriminator_steps_per_second = 200.0;
+  double discriminator_steps_per_second = 400.0;
+  /// learner: threads per SAC update (learner/sac.h): 1, 2 (a helper thread
+  /// runs the second critic's half; the same results), or 0 = 2 when the
+  /// learner may run on more than one CPU (its affinity, or helper CPUs
+  /// given), else 1.
+  int update_threads = 0;
+  /// learner: the CPUs of that helper thread (each in [0, 1024), each once;
+  /// empty: the learner's own set; unused with update_threads 1). mact_launch
+  /// with `pin_learner` gives it the CPUs beside the learner's (--helper-cpus).
+  std::vector<int> update_helper_cpus;
 
   void validate() const;
 };

@@ -33,6 +33,7 @@ struct ChildFailure {
 constexpr int kStageRedirect = 1;
 constexpr int kStageExec = 2;
 constexpr int kStageAffinity = 3;
+constexpr int kStageScheduler = 4;
 
 std::runtime_error start_error(const ProcessSpec& spec, const std::string& what) {
   const std::string program = spec.argv.empty() ? std::string("(no program)") : spec.argv[0];
@@ -130,7 +131,7 @@ int open_log(const ProcessSpec& spec) {
 // Runs in the forked child: only async-signal-safe calls from here on.
 [[noreturn]] void exec_child(const char* program, char* const* argv, char* const* envp, int stdin_fd,
                              int log_fd, int error_fd, int parent_death_signal, pid_t parent,
-                             const void* cpu_mask) {
+                             const void* cpu_mask, bool idle_priority) {
   ::setpgid(0, 0);
 #ifdef __linux__
   if (cpu_mask != nullptr && ::sched_setaffinity(0, sizeof(cpu_set_t), static_cast<const cpu_set_t*>(cpu_mask)) != 0) {
@@ -138,6 +139,15 @@ int open_log(const ProcessSpec& spec) {
     const ssize_t written = ::write(error_fd, &failure, sizeof failure);
     static_cast<void>(written);
     ::_exit(127);
+  }
+  if (idle_priority) {
+    const sched_param param{};  // SCHED_IDLE takes priority 0; any user may lower their own
+    if (::sched_setscheduler(0, SCHED_IDLE, &param) != 0) {
+      const ChildFailure failure{kStageScheduler, errno};
+      const ssize_t written = ::write(error_fd, &failure, sizeof failure);
+      static_cast<void>(written);
+      ::_exit(127);
+    }
   }
   if (parent_death_signal > 0) {
     ::prctl(PR_SET_PDEATHSIG, parent_death_signal);
@@ -148,6 +158,7 @@ int open_log(const ProcessSpec& spec) {
   static_cast<void>(parent_death_signal);
   static_cast<void>(parent);
   static_cast<void>(cpu_mask);
+  static_cast<void>(idle_priority);
 #endif
   // The parent's handlers are reset by exec, but ignored signals and the
   // signal mask are inherited: give the program the defaults.
@@ -216,13 +227,14 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   if (!spec.cpus.empty()) cpu_mask = &mask;
 #else
   if (!spec.cpus.empty()) throw start_error(spec, "cpus: CPU affinity is Linux only");
+  if (spec.idle_priority) throw start_error(spec, "idle_priority: SCHED_IDLE is Linux only");
 #endif
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw start_error(spec, std::string("fork: ") + std::strerror(errno));
   if (pid == 0) {
     exec_child(program.c_str(), argv.data(), envp.data(), stdin_fd.get(), log_fd.get(),
-               error_write.get(), spec.parent_death_signal, parent, cpu_mask);
+               error_write.get(), spec.parent_death_signal, parent, cpu_mask, spec.idle_priority);
   }
   // Both sides call setpgid so the group exists whichever runs first; the
   // parent's call fails harmlessly (EACCES) once the child has exec'd.
@@ -243,6 +255,7 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   if (got != static_cast<ssize_t>(sizeof failure)) throw start_error(spec, "exec status unreadable");
   const std::string reason = std::strerror(failure.error);
   if (failure.stage == kStageRedirect) throw start_error(spec, "redirecting stdio: " + reason);
+  if (failure.stage == kStageScheduler) throw start_error(spec, "setting SCHED_IDLE: " + reason);
   if (failure.stage == kStageAffinity) {
     throw start_error(spec, "setting CPU affinity to {" + cpu_list(spec.cpus) + "}: " + reason +
                                 " (cpus must be CPUs this machine has and this process may use)");

@@ -55,6 +55,10 @@ struct ProcessSpec {
   /// Linux: the CPUs the child (and every thread it starts) may run on, set
   /// before exec; each in [0, 1024). Empty: this process's own set.
   std::vector<int> cpus;
+  /// Linux: run the child (and its threads) under SCHED_IDLE, set before
+  /// exec: it gets a CPU only when no normal thread wants it (and preempts
+  /// none). For work that may lag but must not delay others.
+  bool idle_priority = false;
 };
 
 /// A started child process. Move-only; the destructor stops (SIGTERM, a short

@@ -10,7 +10,11 @@ bin_dir: build          # where learner/mact_learner, discriminator/mact_discrim
 output_dir: runs/cluster_10
 domain: 0
 learner: {config: deploy/configs/train_10_cluster.yaml}
-discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true}
+# The discriminator on the CPU time nothing else wants (SCHED_IDLE): beside the
+# learner's update helper thread it would delay it; idle, it still takes
+# every step its budget allows, and the learner does 1.1x the updates/s
+# (docs/BENCHMARKS.md, "Learner updates/s").
+discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: true}
 # Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
 # in-process trainer steps them (so the two train on the same data shape).
 actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}

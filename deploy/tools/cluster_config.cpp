@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "common/process/child_process.h"
 #include "common/util/config_error.h"
 #include "common/util/yaml_fields.h"
 
@@ -22,6 +23,7 @@ void read_role(common::FieldReader& parent, const std::string& key, RoleConfig& 
   reader.read("extra_args", role.extra_args);
   reader.read("stop_grace_seconds", role.stop_grace_seconds);
   reader.read("cpus", role.cpus);
+  reader.read("idle_priority", role.idle_priority);
   if (enabled) reader.read("enabled", *enabled);
   reader.finish();
 }
@@ -74,6 +76,7 @@ ChildPlan make_plan(const ClusterConfig& c, const std::string& name, const RoleC
   plan.spec.log_path = (std::filesystem::path(c.output_dir) / "logs" / (name + ".log")).string();
   plan.spec.argv = {program_path(c.bin_dir, role.program)};
   plan.spec.cpus = role.cpus;
+  plan.spec.idle_priority = role.idle_priority;
   add_flag(plan.spec.argv, c.flags.config, role.config);
   add_flag(plan.spec.argv, c.flags.domain, std::to_string(c.domain));
   if (c.seed >= 0) add_flag(plan.spec.argv, c.flags.seed, std::to_string(c.seed));
@@ -132,6 +135,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   actors.read("extra_args", config.actor.extra_args);
   actors.read("stop_grace_seconds", config.actor.stop_grace_seconds);
   actors.read("cpus", config.actor.cpus);
+  actors.read("idle_priority", config.actor.idle_priority);
   actors.finish();
 
   common::FieldReader restart = reader.child("restart");
@@ -153,6 +157,7 @@ ClusterConfig load_cluster_config(const std::string& path) {
   flags.read("output_dir", config.flags.output_dir);
   flags.read("actor_id", config.flags.actor_id);
   flags.read("seed", config.flags.seed);
+  flags.read("helper_cpus", config.flags.helper_cpus);
   flags.finish();
 
   reader.finish();
@@ -178,9 +183,13 @@ std::vector<ChildPlan> plan_children(const ClusterConfig& c) { return plan_child
 
 std::vector<ChildPlan> plan_children(const ClusterConfig& config, const std::vector<int>& cpus) {
   ClusterConfig c = config;
+  std::vector<int> helper_cpus;  // the learner's update helper thread (pin_learner)
   if (c.pin_learner && cpus.size() >= 2) {
     const std::vector<int> rest(cpus.begin(), cpus.end() - 1);
-    if (c.learner.cpus.empty()) c.learner.cpus = {cpus.back()};
+    if (c.learner.cpus.empty()) {
+      c.learner.cpus = {cpus.back()};
+      helper_cpus = rest;
+    }
     if (c.discriminator.cpus.empty()) c.discriminator.cpus = rest;
     if (c.actor.cpus.empty()) c.actor.cpus = rest;
   }
@@ -189,6 +198,7 @@ std::vector<ChildPlan> plan_children(const ClusterConfig& config, const std::vec
   // learner writes its checkpoint; the learner (2) last.
   ChildPlan learner = make_plan(c, "learner", c.learner, 2);
   add_flag(learner.spec.argv, c.flags.output_dir, c.output_dir);
+  if (!helper_cpus.empty()) add_flag(learner.spec.argv, c.flags.helper_cpus, process::cpu_list(helper_cpus));
   append(learner.spec.argv, c.learner.extra_args);
   plans.push_back(std::move(learner));
   if (c.discriminator_enabled) {

@@ -27,6 +27,10 @@ struct RoleConfig {
   /// Linux: the CPUs the role's processes may run on (each in [0, 1023],
   /// no repeats); empty (the default): the launcher's own set.
   std::vector<int> cpus;
+  /// Linux: the role's processes run under SCHED_IDLE (process::ProcessSpec::
+  /// idle_priority): only on CPU time nothing else wants. cluster_10.yaml
+  /// sets it for the discriminator (docs/BENCHMARKS.md, "Learner updates/s").
+  bool idle_priority = false;
 };
 
 /// The command-line flags the children are given. Empty: the flag (and its
@@ -37,6 +41,8 @@ struct ChildFlags {
   std::string output_dir = "-o";  ///< learner only
   std::string actor_id = "--actor-id";
   std::string seed = "--seed";  ///< every child, when ClusterConfig::seed >= 0
+  /// learner only, with pin_learner: the CPUs of its update's helper thread
+  std::string helper_cpus = "--helper-cpus";
 };
 
 struct ClusterConfig {
@@ -71,7 +77,9 @@ struct ClusterConfig {
   /// The learner alone on one CPU (the highest the launcher may use), every
   /// other child on the rest; a role's own `cpus` wins. With one CPU: no
   /// pinning. On 2 cores it takes the hot swap's p99 from ~5 ms to 1.6-3.1 ms
-  /// (docs/BENCHMARKS.md, "Hot swap").
+  /// (docs/BENCHMARKS.md, "Hot swap"). The learner's update helper thread
+  /// (service.update_threads) goes on the rest too (flags.helper_cpus), unless
+  /// the learner's `cpus` are given.
   bool pin_learner = false;
 
   ChildFlags flags;
@@ -94,7 +102,8 @@ struct ChildPlan {
 /// enabled), actor_1..actor_N, each with its log in <output_dir>/logs/<name>.log.
 /// Stop order: actors first, then the discriminator, the learner last.
 /// The one place the children's argv is built:
-///   <bin_dir>/<learner.program> -c <learner.config> --domain D [--seed S] -o <output_dir> <extra_args>
+///   <bin_dir>/<learner.program> -c <learner.config> --domain D [--seed S] -o <output_dir>
+///       [--helper-cpus REST] <extra_args>
 ///   <bin_dir>/<discriminator.program> -c <config> --domain D [--seed S] <extra_args>
 ///   <bin_dir>/<actor.program> -c <config> --domain D [--seed S] --actor-id K <extra_args>
 /// `cpus`: the CPUs the children may be given (pin_learner); the default is

@@ -63,8 +63,9 @@ void ClusterLauncher::start() {
       throw;
     }
     const std::string cpus = plan.spec.cpus.empty() ? "" : "  [cpus " + process::cpu_list(plan.spec.cpus) + "]";
-    spdlog::info("started {} (pid {}): {}  [log {}]{}", plan.spec.name, pid,
-                 command_line(plan.spec.argv), plan.spec.log_path, cpus);
+    spdlog::info("started {} (pid {}): {}  [log {}]{}{}", plan.spec.name, pid,
+                 command_line(plan.spec.argv), plan.spec.log_path, cpus,
+                 plan.spec.idle_priority ? "  [SCHED_IDLE]" : "");
   }
 }
 

@@ -56,6 +56,7 @@ void print_commands(const mact::launch::ClusterConfig& config) {
     for (const std::string& arg : plan.spec.argv) std::cout << " " << arg;
     std::cout << "  > " << plan.spec.log_path;
     if (!plan.spec.cpus.empty()) std::cout << "  (cpus " << mact::process::cpu_list(plan.spec.cpus) << ")";
+    if (plan.spec.idle_priority) std::cout << "  (SCHED_IDLE)";
     std::cout << "\n";
   }
 }

@@ -1,5 +1,5 @@
 // SAC update throughput (batch 256, the shipped obs_dim 55, act_dim 2, one
-// thread)
+// thread; BM_SacUpdateThreads: 1 against 2 update threads, wall time)
 // against the rate implied by this machine's measured GEMM rate:
 //   implied updates/s = GEMM FLOP/s (Eigen, 256x256x256 float, measured here)
 //                       / Sac::gemm_flops_per_update(...)
@@ -91,6 +91,26 @@ void BM_SacUpdate(benchmark::State& state) {
       benchmark::Counter(iterations * 100.0 / implied, benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_SacUpdate)->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
+
+// The shipped 128 x 128 with 1 or 2 update threads (Sac::set_update_threads;
+// the learner process uses 2), in wall time: the helper's CPU time is not the
+// caller's. On a busy machine the helper waits for a core; run it idle.
+void BM_SacUpdateThreads(benchmark::State& state) {
+  SacConfig config;
+  config.hidden_sizes = {128, 128};
+  config.batch_size = kBatch;
+  Sac sac(kObsDim, kActDim, config, 1);
+  sac.set_update_threads(static_cast<int>(state.range(0)));
+  common::Rng rng(2);
+  const common::TransitionBatch batch = random_batch(rng);
+  for (int i = 0; i < 5; ++i) sac.update(batch);
+  for (auto _ : state) {
+    const SacStats stats = sac.update(batch);
+    benchmark::DoNotOptimize(stats);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SacUpdateThreads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mact::learner

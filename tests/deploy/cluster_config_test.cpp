@@ -168,16 +168,30 @@ TEST_F(ClusterConfigTest, CpusReachTheirRolesProcesses) {
   EXPECT_NE(message.find("each CPU once"), std::string::npos) << message;
 }
 
-// pin_learner: the learner alone on the last CPU, the rest for the others;
-// a role's own cpus win; one CPU: nothing pinned.
+// pin_learner: the learner alone on the last CPU, the rest for the others
+// and for the learner's update helper thread (--helper-cpus); a role's own
+// cpus win; one CPU: nothing pinned.
 TEST_F(ClusterConfigTest, PinLearnerGivesTheLearnerACpuOfItsOwn) {
   ClusterConfig config = load_cluster_config(write(roles() + "pin_learner: true\n"));
+  auto helper_cpus = [](const ChildPlan& plan) {
+    const std::vector<std::string>& argv = plan.spec.argv;
+    const auto flag = std::find(argv.begin(), argv.end(), "--helper-cpus");
+    return flag == argv.end() || flag + 1 == argv.end() ? std::string("(none)") : *(flag + 1);
+  };
   std::vector<ChildPlan> plans = plan_children(config, {0, 1, 2, 3});
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{3});
-  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(plans[k].spec.cpus, (std::vector<int>{0, 1, 2})) << k;
+  EXPECT_EQ(helper_cpus(plans[0]), "0,1,2");
+  for (std::size_t k = 1; k < 4; ++k) {
+    EXPECT_EQ(plans[k].spec.cpus, (std::vector<int>{0, 1, 2})) << k;
+    EXPECT_EQ(helper_cpus(plans[k]), "(none)") << k;
+  }
   plans = plan_children(config, {5});
   for (const ChildPlan& p : plans) EXPECT_TRUE(p.spec.cpus.empty()) << p.spec.name;
+  EXPECT_EQ(helper_cpus(plans[0]), "(none)");
+  ClusterConfig own = config;
+  own.learner.cpus = {2};
+  EXPECT_EQ(helper_cpus(plan_children(own, {0, 1, 2, 3})[0]), "(none)") << "the learner's own cpus: no helper set";
   config.actor.cpus = {7};
   plans = plan_children(config, {0, 1});
   EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{1});
@@ -185,7 +199,23 @@ TEST_F(ClusterConfigTest, PinLearnerGivesTheLearnerACpuOfItsOwn) {
   EXPECT_EQ(plans[2].spec.cpus, std::vector<int>{7});
   config.pin_learner = false;
   EXPECT_TRUE(plan_children(config, {0, 1})[0].spec.cpus.empty());
+  EXPECT_EQ(helper_cpus(plan_children(config, {0, 1})[0]), "(none)");
   EXPECT_FALSE(allowed_cpus().empty()) << "this process runs somewhere";
+}
+
+TEST_F(ClusterConfigTest, IdlePriorityIsPerRole) {
+  const ClusterConfig config = load_cluster_config(write(
+      "learner: {config: " + kFakeConfigs + "/learner.yaml}\n"
+      "discriminator: {config: " + kFakeConfigs + "/discriminator.yaml, idle_priority: true}\n"
+      "actors: {count: 1, config: " + kFakeConfigs + "/actor.yaml}\n"));
+  const std::vector<ChildPlan> plans = plan_children(config, {0, 1});
+  ASSERT_EQ(plans.size(), 3u);
+  EXPECT_FALSE(plans[0].spec.idle_priority);
+  EXPECT_TRUE(plans[1].spec.idle_priority);
+  EXPECT_FALSE(plans[2].spec.idle_priority);
+  const std::string message = error_of("learner: {config: " + kFakeConfigs + "/learner.yaml, idle_priority: maybe}\n"
+                                       "discriminator: {enabled: false}\nactors: {count: 0}\n");
+  EXPECT_NE(message.find("idle_priority"), std::string::npos) << message;
 }
 
 TEST_F(ClusterConfigTest, NoActorsNeedNoActorConfig) {
@@ -207,6 +237,10 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
+  // The discriminator on idle CPU time, beside the learner's update helper (docs/BENCHMARKS.md).
+  EXPECT_TRUE(config.pin_learner);
+  EXPECT_TRUE(plans[1].spec.idle_priority);
+  EXPECT_FALSE(plans[0].spec.idle_priority || plans[2].spec.idle_priority || plans[3].spec.idle_priority);
 }
 
 }  // namespace

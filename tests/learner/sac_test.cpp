@@ -290,6 +290,73 @@ TEST(SacTest, UpdateAllocatesNothingAfterConstruction) {
   EXPECT_EQ(allocations, 0);
 }
 
+TEST(SacTest, TwoUpdateThreadsGiveBitIdenticalResults) {
+  // The helper runs the second critic's half of each update; nothing it
+  // writes is read by the caller's half before the handoff, so every
+  // parameter, Adam moment, alpha and statistic equals the one-thread run's.
+  SacConfig config;
+  config.hidden_sizes = {64, 64};
+  config.batch_size = 64;
+  Sac one(7, 2, config, 21);
+  Sac two(7, 2, config, 21);
+  EXPECT_EQ(two.set_update_threads(2), "");
+  EXPECT_EQ(one.update_threads(), 1);
+  EXPECT_EQ(two.update_threads(), 2);
+  common::Rng rng(22);
+  for (int i = 0; i < 200; ++i) {
+    common::TransitionBatch batch = random_batch(64, 7, 2, rng);
+    for (Eigen::Index k = 0; k < batch.terminal.size(); k += 5) batch.terminal[k] = 1.0f;
+    const SacStats a = one.update(batch);
+    const SacStats b = two.update(batch);
+    ASSERT_EQ(a.critic_loss, b.critic_loss) << "update " << i;
+    ASSERT_EQ(a.actor_loss, b.actor_loss) << "update " << i;
+    ASSERT_EQ(a.mean_q, b.mean_q) << "update " << i;
+    ASSERT_EQ(a.entropy, b.entropy) << "update " << i;
+  }
+  EXPECT_EQ(one.log_alpha(), two.log_alpha());
+  EXPECT_EQ(one.policy().network().parameters(), two.policy().network().parameters());
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(one.critic(k).parameters(), two.critic(k).parameters()) << "critic " << k;
+    EXPECT_EQ(one.target_critic(k).parameters(), two.target_critic(k).parameters()) << "target " << k;
+  }
+  // The checkpoints (which hold the Adam states and the RNG) are byte-equal.
+  const std::string path_one = temp_path("threads_1");
+  const std::string path_two = temp_path("threads_2");
+  one.save_checkpoint(path_one);
+  two.save_checkpoint(path_two);
+  std::ifstream in_one(path_one, std::ios::binary);
+  std::ifstream in_two(path_two, std::ios::binary);
+  const std::string bytes_one((std::istreambuf_iterator<char>(in_one)), std::istreambuf_iterator<char>());
+  const std::string bytes_two((std::istreambuf_iterator<char>(in_two)), std::istreambuf_iterator<char>());
+  EXPECT_GT(bytes_one.size(), 1000u);
+  EXPECT_TRUE(bytes_one == bytes_two);
+  std::remove(path_one.c_str());
+  std::remove(path_two.c_str());
+  // Back to one thread: the helper stops, updates go on.
+  two.set_update_threads(1);
+  EXPECT_EQ(two.update_threads(), 1);
+  two.update(random_batch(64, 7, 2, rng));
+  EXPECT_EQ(two.update_count(), 201);
+}
+
+TEST(SacTest, TwoUpdateThreadsAllocateNothingPerUpdate) {
+  SacConfig config;
+  config.hidden_sizes = {128, 128};
+  config.batch_size = 256;
+  Sac sac(55, 2, config, 1);
+  sac.set_update_threads(2);
+  common::Rng rng(10);
+  const common::TransitionBatch batch = random_batch(256, 55, 2, rng);
+  sac.update(batch);
+  long allocations = 0;
+  {
+    mact::testing::AllocationCounter counter;
+    for (int i = 0; i < 3; ++i) sac.update(batch);
+    allocations = counter.count();
+  }
+  EXPECT_EQ(allocations, 0);
+}
+
 TEST(SacTest, FlopCountFollowsTheFormula) {
   // 54 -> 256 -> 256 -> 4 actor, 56 -> 256 -> 256 -> 1 critics, batch 256.
   const double f_a = 54 * 256 + 256 * 256 + 256 * 4;

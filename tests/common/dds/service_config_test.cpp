@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <string>
+#include <vector>
 
 #include "common/util/config_error.h"
 
@@ -32,6 +33,19 @@ TEST(ServiceConfigTest, StagingHighWaterDefaultsTo256AndIsReadAndChecked) {
   EXPECT_NE(error_of("service: {staging_high_water: 0}").find("staging_high_water"), std::string::npos);
   EXPECT_NE(error_of("service: {staging_high_water: many}").find("staging_high_water"), std::string::npos);
   EXPECT_NE(error_of("service: {staging_high_watr: 32}").find("staging_high_watr"), std::string::npos);
+}
+
+TEST(ServiceConfigTest, UpdateThreadsAndHelperCpusAreReadAndChecked) {
+  EXPECT_EQ(read("{}").update_threads, 0);
+  EXPECT_TRUE(read("{}").update_helper_cpus.empty());
+  const ServiceConfig two = read("service: {update_threads: 2, update_helper_cpus: [0, 2]}");
+  EXPECT_EQ(two.update_threads, 2);
+  EXPECT_EQ(two.update_helper_cpus, (std::vector<int>{0, 2}));
+  EXPECT_NE(error_of("service: {update_threads: 3}").find("service.update_threads = 3"), std::string::npos);
+  EXPECT_NE(error_of("service: {update_helper_cpus: [1, 1]}").find("each CPU once"), std::string::npos);
+  EXPECT_NE(error_of("service: {update_helper_cpus: [-1]}").find("update_helper_cpus"), std::string::npos);
+  // One thread: the helper's CPUs (the launcher's --helper-cpus) are unused, not an error.
+  EXPECT_EQ(read("service: {update_threads: 1, update_helper_cpus: [0]}").update_threads, 1);
 }
 
 }  // namespace

@@ -180,6 +180,23 @@ TEST(ChildProcessTest, CpusPinTheChild) {
   spec.cpus = {-1};
   EXPECT_THROW(ChildProcess::start(spec), std::runtime_error);
 }
+
+// spec.idle_priority: the child (and what it starts) runs under SCHED_IDLE
+// (policy 5, field 41 of /proc/<pid>/stat); without it, SCHED_OTHER (0).
+TEST(ChildProcessTest, IdlePriorityRunsTheChildUnderSchedIdle) {
+  ScratchDir dir("mact_process_test");
+  for (const bool idle : {true, false}) {
+    const std::string log = dir.file(idle ? "idle.log" : "normal.log");
+    ProcessSpec spec = shell("idle", "echo policy=$(cut -d' ' -f41 /proc/self/stat)", log);
+    spec.idle_priority = idle;
+    ChildProcess child = ChildProcess::start(spec);
+    const std::optional<int> status = child.wait_for_exit(seconds(10));
+    ASSERT_TRUE(status.has_value());
+    EXPECT_TRUE(exited_cleanly(*status)) << describe_status(*status);
+    const std::string text = read_file(log);
+    EXPECT_NE(text.find(idle ? "policy=5\n" : "policy=0\n"), std::string::npos) << idle << ": " << text;
+  }
+}
 #endif
 
 TEST(ChildProcessTest, EnvironmentOverridesTheParents) {

@@ -1,0 +1,101 @@
+#include "learner/update_helper.h"
+
+#include <sched.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+
+#include "common/check.h"
+
+namespace mact::learner {
+
+namespace {
+
+// How long each side spins before it sleeps on the counter. The gaps inside
+// one update are tens of microseconds; between updates the learner ingests and
+// samples (~0.1-0.3 ms), after which the helper is asleep and the first
+// handoff of an update pays one futex wake.
+constexpr std::chrono::microseconds kSpin{100};
+
+inline void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Waits until `counter` differs from `old` (spin, then sleep); returns its value.
+std::uint32_t wait_change(const std::atomic<std::uint32_t>& counter, std::uint32_t old) {
+  std::uint32_t now = counter.load(std::memory_order_acquire);
+  if (now != old) return now;
+  const auto deadline = std::chrono::steady_clock::now() + kSpin;
+  int spins = 0;
+  while (true) {
+    for (int i = 0; i < 64; ++i) {
+      cpu_relax();
+      now = counter.load(std::memory_order_acquire);
+      if (now != old) return now;
+    }
+    if (++spins % 16 == 0 && std::chrono::steady_clock::now() >= deadline) break;
+  }
+  while ((now = counter.load(std::memory_order_acquire)) == old) counter.wait(old, std::memory_order_acquire);
+  return now;
+}
+
+}  // namespace
+
+UpdateHelper::UpdateHelper(const std::vector<int>& cpus) {
+  thread_ = std::thread([this, cpus] { loop(cpus); });
+  // The affinity is set (or refused) before the first job: affinity_error() is final from here.
+  while (!started_.load(std::memory_order_acquire)) std::this_thread::yield();
+}
+
+UpdateHelper::~UpdateHelper() {
+  wait();
+  quit_ = true;
+  request_.fetch_add(1, std::memory_order_release);
+  request_.notify_one();
+  thread_.join();
+}
+
+void UpdateHelper::start(Job fn, void* context, int job) {
+  MACT_CHECK(done_.load(std::memory_order_acquire) == request_.load(std::memory_order_relaxed))
+      << "UpdateHelper::start before the previous job was waited for";
+  fn_ = fn;
+  context_ = context;
+  job_ = job;
+  request_.fetch_add(1, std::memory_order_release);
+  request_.notify_one();
+}
+
+void UpdateHelper::wait() {
+  const std::uint32_t want = request_.load(std::memory_order_relaxed);
+  std::uint32_t done = done_.load(std::memory_order_acquire);
+  while (done != want) done = wait_change(done_, done);
+}
+
+void UpdateHelper::loop(std::vector<int> cpus) {
+#ifdef __linux__
+  if (!cpus.empty()) {
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    for (const int cpu : cpus) {
+      if (cpu >= 0 && cpu < CPU_SETSIZE) CPU_SET(static_cast<std::size_t>(cpu), &mask);
+    }
+    if (::sched_setaffinity(0, sizeof(mask), &mask) != 0) affinity_error_ = std::strerror(errno);
+  }
+#else
+  if (!cpus.empty()) affinity_error_ = "CPU affinity is Linux only";
+#endif
+  started_.store(true, std::memory_order_release);
+  std::uint32_t seen = 0;
+  while (true) {
+    seen = wait_change(request_, seen);
+    if (quit_) return;
+    fn_(context_, job_);
+    done_.store(seen, std::memory_order_release);
+    done_.notify_one();
+  }
+}
+
+}  // namespace mact::learner
