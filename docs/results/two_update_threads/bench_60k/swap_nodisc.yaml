@@ -1,0 +1,2 @@
+base: /work/runs/s13/swap.yaml
+discriminator: {enabled: false}
