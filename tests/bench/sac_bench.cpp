@@ -67,12 +67,8 @@ common::TransitionBatch random_batch(common::Rng& rng) {
   return batch;
 }
 
-void BM_SacUpdate(benchmark::State& state) {
-  const int width = static_cast<int>(state.range(0));
-  SacConfig config;
-  config.hidden_sizes = {width, width};
-  config.batch_size = kBatch;
-  Sac sac(kObsDim, kActDim, config, 1);
+// Five warm-up updates, then one update per benchmark iteration.
+void run_updates(benchmark::State& state, Sac& sac) {
   common::Rng rng(2);
   const common::TransitionBatch batch = random_batch(rng);
   for (int i = 0; i < 5; ++i) sac.update(batch);
@@ -80,6 +76,15 @@ void BM_SacUpdate(benchmark::State& state) {
     const SacStats stats = sac.update(batch);
     benchmark::DoNotOptimize(stats);
   }
+}
+
+void BM_SacUpdate(benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0));
+  SacConfig config;
+  config.hidden_sizes = {width, width};
+  config.batch_size = kBatch;
+  Sac sac(kObsDim, kActDim, config, 1);
+  run_updates(state, sac);
   const double flops = Sac::gemm_flops_per_update(kObsDim, kActDim, config.hidden_sizes, kBatch);
   const double implied = g_gemm_flops_per_second / flops;
   const auto iterations = static_cast<double>(state.iterations());
@@ -101,13 +106,7 @@ void BM_SacUpdateThreads(benchmark::State& state) {
   config.batch_size = kBatch;
   Sac sac(kObsDim, kActDim, config, 1);
   sac.set_update_threads(static_cast<int>(state.range(0)));
-  common::Rng rng(2);
-  const common::TransitionBatch batch = random_batch(rng);
-  for (int i = 0; i < 5; ++i) sac.update(batch);
-  for (auto _ : state) {
-    const SacStats stats = sac.update(batch);
-    benchmark::DoNotOptimize(stats);
-  }
+  run_updates(state, sac);
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SacUpdateThreads)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
