@@ -428,6 +428,11 @@ void LearnerService::run() {
                  "transitions/s", b.steps_accepted, ingest_seconds,
                  static_cast<double>(b.steps_accepted) / ingest_seconds);
   }
+  if (core.sac().update_threads() == 2) {
+    const auto [on_helper, taken_back] = core.sac().helper_jobs();
+    spdlog::info("learner: update helper: {} jobs on the helper thread, {} taken back by the learner's own "
+                 "(the helper was not running yet: a busy CPU)", on_helper, taken_back);
+  }
   spdlog::info("learner: done: {} env steps, {} updates, {} chunks accepted of {} ({} undecodable, {} refused by "
                "the buffer, {} stale, {} bad version), {} gaps, policy version {}, {:.0f} s; wrote {}/curve.csv, "
                "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations",

@@ -295,6 +295,11 @@ void Sac::run_phase(int phase) {
   }
 }
 
+std::pair<std::uint64_t, std::uint64_t> Sac::helper_jobs() const {
+  if (!helper_) return {0, 0};
+  return {helper_->jobs_by_helper(), helper_->jobs_by_caller()};
+}
+
 void Sac::run_job(void* self, int phase) { static_cast<Sac*>(self)->critic_half(phase, 1); }
 
 std::string Sac::set_update_threads(int threads, const std::vector<int>& helper_cpus) {

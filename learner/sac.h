@@ -28,6 +28,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/nn/gaussian_policy.h"
@@ -85,6 +86,9 @@ class Sac {
   /// why the CPU set was not applied (the helper then runs unpinned), or "".
   std::string set_update_threads(int threads, const std::vector<int>& helper_cpus = {});
   int update_threads() const { return helper_ ? 2 : 1; }
+  /// With a helper: its jobs run there / taken back by the caller because the
+  /// helper had not started them (a busy machine). {0, 0} without one.
+  std::pair<std::uint64_t, std::uint64_t> helper_jobs() const;
 
   /// One gradient step of critics, actor and alpha, then the Polyak update.
   /// batch: obs/next_obs batch x obs_dim, action batch x act_dim in [-1, 1],

@@ -59,19 +59,28 @@ UpdateHelper::~UpdateHelper() {
 }
 
 void UpdateHelper::start(Job fn, void* context, int job) {
-  MACT_CHECK(done_.load(std::memory_order_acquire) == request_.load(std::memory_order_relaxed))
+  MACT_CHECK(state_.load(std::memory_order_acquire) == kIdle)
       << "UpdateHelper::start before the previous job was waited for";
   fn_ = fn;
   context_ = context;
   job_ = job;
+  state_.store(kPosted, std::memory_order_release);
   request_.fetch_add(1, std::memory_order_release);
   request_.notify_one();
 }
 
 void UpdateHelper::wait() {
-  const std::uint32_t want = request_.load(std::memory_order_relaxed);
-  std::uint32_t done = done_.load(std::memory_order_acquire);
-  while (done != want) done = wait_change(done_, done);
+  std::uint32_t state = kPosted;
+  if (state_.compare_exchange_strong(state, kByCaller, std::memory_order_acq_rel)) {
+    fn_(context_, job_);  // the helper had not started it
+    ++by_caller_;
+    state_.store(kIdle, std::memory_order_release);
+    return;
+  }
+  if (state == kIdle) return;  // nothing pending
+  // The helper has it (kByHelper) or is done (kDone).
+  while ((state = state_.load(std::memory_order_acquire)) != kDone) state = wait_change(state_, state);
+  state_.store(kIdle, std::memory_order_release);
 }
 
 void UpdateHelper::loop(std::vector<int> cpus) {
@@ -92,9 +101,13 @@ void UpdateHelper::loop(std::vector<int> cpus) {
   while (true) {
     seen = wait_change(request_, seen);
     if (quit_) return;
+    std::uint32_t state = kPosted;
+    // The caller may have taken the job back (and even posted the next one: then this takes that).
+    if (!state_.compare_exchange_strong(state, kByHelper, std::memory_order_acq_rel)) continue;
     fn_(context_, job_);
-    done_.store(seen, std::memory_order_release);
-    done_.notify_one();
+    by_helper_.fetch_add(1, std::memory_order_relaxed);
+    state_.store(kDone, std::memory_order_release);
+    state_.notify_one();
   }
 }
 

@@ -1,6 +1,8 @@
 # tests for learner
 # SAC
 mact_add_test(NAME learner_sac_test SOURCES sac_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
+# The update's helper thread: every job runs once, on the helper or taken back by the caller
+mact_add_test(NAME learner_update_helper_test SOURCES update_helper_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
 # In-process trainer end to end (label learning: part of the default test set, minutes)
 mact_add_test(NAME learner_sac_learns_test SOURCES sac_learns_test.cpp
   LIBS mact::local_trainer LABEL learning TIMEOUT 600)

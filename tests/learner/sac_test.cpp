@@ -313,6 +313,9 @@ TEST(SacTest, TwoUpdateThreadsGiveBitIdenticalResults) {
     ASSERT_EQ(a.mean_q, b.mean_q) << "update " << i;
     ASSERT_EQ(a.entropy, b.entropy) << "update " << i;
   }
+  EXPECT_EQ(one.helper_jobs(), (std::pair<std::uint64_t, std::uint64_t>{0, 0}));
+  // Four handoffs per update, each run by the helper or taken back by the caller.
+  EXPECT_EQ(two.helper_jobs().first + two.helper_jobs().second, 4u * 200u);
   EXPECT_EQ(one.log_alpha(), two.log_alpha());
   EXPECT_EQ(one.policy().network().parameters(), two.policy().network().parameters());
   for (int k = 0; k < 2; ++k) {
