@@ -9,12 +9,14 @@
 bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
 output_dir: runs/cluster_10
 domain: 0
-learner: {config: deploy/configs/train_10_cluster.yaml}
-# The discriminator on the CPU time nothing else wants (SCHED_IDLE): beside the
-# learner's update helper thread it would delay it; idle, it still takes
-# every step its budget allows, and the learner does 1.1x the updates/s
-# (docs/BENCHMARKS.md, "Learner updates/s").
-discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: true}
+# The learner's update on ONE thread, the discriminator at normal priority:
+# with two update threads (and the discriminator under SCHED_IDLE) the cluster
+# trains 1.42x as fast as one process, but none of three runs ended inside
+# the target, and on the paired seed (23) this timing did (100% / 0.44%
+# against 62% / 1.11%; docs/RESULTS.md section 25). The fast timing:
+# experiments/cluster_10_two_update_threads.yaml.
+learner: {config: deploy/configs/train_10_cluster.yaml, extra_args: [--update-threads, "1"]}
+discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true}
 # Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
 # in-process trainer steps them (so the two train on the same data shape).
 actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}

@@ -237,10 +237,15 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
-  // The discriminator on idle CPU time, beside the learner's update helper (docs/BENCHMARKS.md).
+  // The learner's update on one thread, nothing under SCHED_IDLE: the timing whose runs learned
+  // (docs/RESULTS.md section 25; experiments/cluster_10_two_update_threads.yaml is the fast one).
   EXPECT_TRUE(config.pin_learner);
-  EXPECT_TRUE(plans[1].spec.idle_priority);
-  EXPECT_FALSE(plans[0].spec.idle_priority || plans[2].spec.idle_priority || plans[3].spec.idle_priority);
+  const std::vector<std::string>& argv = plans[0].spec.argv;
+  const auto flag = std::find(argv.begin(), argv.end(), "--update-threads");
+  ASSERT_NE(flag, argv.end());
+  ASSERT_NE(flag + 1, argv.end());
+  EXPECT_EQ(*(flag + 1), "1");
+  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
 }
 
 }  // namespace
