@@ -1,7 +1,5 @@
 #include "learner/learner_service.h"
 
-#include <sched.h>
-
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -113,11 +111,7 @@ LearnerState load_service_checkpoint(const std::string& path, LearnerCore& core)
 int resolve_update_threads(const common::dds::ServiceConfig& sc) {
   if (sc.update_threads != 0) return sc.update_threads;
   if (!sc.update_helper_cpus.empty()) return 2;
-#ifdef __linux__
-  cpu_set_t mask;
-  if (::sched_getaffinity(0, sizeof(mask), &mask) == 0) return CPU_COUNT(&mask) >= 2 ? 2 : 1;
-#endif
-  return 1;
+  return process::allowed_cpus().size() >= 2 ? 2 : 1;
 }
 
 }  // namespace

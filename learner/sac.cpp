@@ -199,7 +199,7 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
 
   // ---- critics: 0.5 sum_k mean (Q_k - y)^2, each critic's step and Polyak
   // update (its target is not used again in this update) ----
-  if (helper_) helper_->start(&Sac::run_job, this, kCriticStep);
+  begin_phase(kCriticStep);
   // Meanwhile: the policy sample at s (kept for the actor step) and the alpha step.
   actor_net.forward(batch.obs, actor_ws_);
   sample_actions(actor_ws_.output(), action_pi_, log_prob_, true);
@@ -209,12 +209,7 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   log_alpha_vector_[0] = log_alpha_;
   common::adam_step(alpha_adam_config_, alpha_adam_, log_alpha_vector_, grad_alpha_);
   log_alpha_ = log_alpha_vector_[0];
-  critic_half(kCriticStep, 0);
-  if (helper_) {
-    helper_->wait();
-  } else {
-    critic_half(kCriticStep, 1);
-  }
+  finish_phase(kCriticStep);
   stats.mean_q = 0.5f * (q_mean_[0] + q_mean_[1]);
   stats.critic_loss = 0.5f * (q_sq_err_[0] + q_sq_err_[1]);
 
@@ -285,8 +280,11 @@ void Sac::critic_half(int phase, int k) {
   }
 }
 
-void Sac::run_phase(int phase) {
+void Sac::begin_phase(int phase) {
   if (helper_) helper_->start(&Sac::run_job, this, phase);
+}
+
+void Sac::finish_phase(int phase) {
   critic_half(phase, 0);
   if (helper_) {
     helper_->wait();

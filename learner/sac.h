@@ -146,7 +146,15 @@ class Sac {
   // and k = 1 after it when there is none.
   enum Phase : int { kTargetQ = 0, kCriticStep = 1, kActorLossForward = 2, kActorLossBackward = 3 };
   void critic_half(int phase, int k);
-  void run_phase(int phase);  // both halves, in parallel with a helper
+  // Both halves of a phase: begin_phase hands half 1 to the helper (if any),
+  // finish_phase runs half 0 and then waits for, or runs, half 1. The caller
+  // may do other work in between.
+  void begin_phase(int phase);
+  void finish_phase(int phase);
+  void run_phase(int phase) {
+    begin_phase(phase);
+    finish_phase(phase);
+  }
   static void run_job(void* self, int phase);
 
   int obs_dim_;

@@ -18,14 +18,7 @@ void ServiceConfig::validate() const {
   require_positive(c, "beta_period", beta_period);
   require_positive(c, "discriminator_steps_per_second", discriminator_steps_per_second);
   require(update_threads >= 0 && update_threads <= 2, c, "update_threads", update_threads, "0 (auto), 1 or 2");
-  for (std::size_t i = 0; i < update_helper_cpus.size(); ++i) {
-    require(update_helper_cpus[i] >= 0 && update_helper_cpus[i] <= 1023, c, "update_helper_cpus",
-            update_helper_cpus[i], "CPU numbers in [0, 1023]");
-    for (std::size_t j = 0; j < i; ++j) {
-      require(update_helper_cpus[i] != update_helper_cpus[j], c, "update_helper_cpus", update_helper_cpus[i],
-              "each CPU once");
-    }
-  }
+  require_cpu_list(c, "update_helper_cpus", update_helper_cpus);
 }
 
 void mark_trainer_keys(FieldReader& root) {

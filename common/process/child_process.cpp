@@ -380,6 +380,20 @@ std::string describe_status(int wait_status) {
   return "wait status " + std::to_string(wait_status);
 }
 
+std::vector<int> allowed_cpus() {
+  std::vector<int> cpus;
+#ifdef __linux__
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  if (::sched_getaffinity(0, sizeof mask, &mask) == 0) {
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(static_cast<std::size_t>(cpu), &mask)) cpus.push_back(cpu);
+    }
+  }
+#endif
+  return cpus;
+}
+
 std::string cpu_list(const std::vector<int>& cpus) {
   std::string text;
   for (const int cpu : cpus) {

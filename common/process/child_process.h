@@ -121,6 +121,10 @@ std::string describe_status(int wait_status);
 /// "SIGINT", "SIGKILL", ...; "signal N" for others.
 std::string signal_name(int signal_number);
 
+/// The CPUs the calling thread may run on, ascending (Linux sched_getaffinity;
+/// elsewhere empty).
+std::vector<int> allowed_cpus();
+
 /// A CPU set for messages: "0,2,3" ("" when empty).
 std::string cpu_list(const std::vector<int>& cpus);
 

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace mact::common {
 
@@ -19,6 +20,8 @@ void require(bool ok, const std::string& context, const std::string& field, doub
 void require_positive(const std::string& context, const std::string& field, double value);
 /// value must be finite and >= 0.
 void require_non_negative(const std::string& context, const std::string& field, double value);
+/// A CPU list: each CPU in [0, 1023], each once (sched_setaffinity sets).
+void require_cpu_list(const std::string& context, const std::string& field, const std::vector<int>& cpus);
 /// value must be finite and in [lo, hi].
 void require_in_range(const std::string& context, const std::string& field, double value,
                       double lo, double hi);

@@ -1,7 +1,5 @@
 #include "deploy/tools/cluster_config.h"
 
-#include <sched.h>
-
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
@@ -44,13 +42,7 @@ void validate_role(const std::string& context, const RoleConfig& role, bool need
   }
   if (role.program.empty()) throw common::ConfigError(context + ".program: must not be empty");
   common::require_in_range(context, "stop_grace_seconds", role.stop_grace_seconds, 0.0, kMaxSeconds);
-  for (std::size_t i = 0; i < role.cpus.size(); ++i) {
-    common::require(role.cpus[i] >= 0 && role.cpus[i] <= 1023, context, "cpus", role.cpus[i],
-                    "CPU numbers in [0, 1023]");
-    for (std::size_t j = 0; j < i; ++j) {
-      common::require(role.cpus[i] != role.cpus[j], context, "cpus", role.cpus[i], "each CPU once");
-    }
-  }
+  common::require_cpu_list(context, "cpus", role.cpus);
 }
 
 std::chrono::milliseconds to_milliseconds(double seconds) {
@@ -163,20 +155,6 @@ ClusterConfig load_cluster_config(const std::string& path) {
   reader.finish();
   config.validate();
   return config;
-}
-
-std::vector<int> allowed_cpus() {
-  std::vector<int> cpus;
-#ifdef __linux__
-  cpu_set_t mask;
-  CPU_ZERO(&mask);
-  if (::sched_getaffinity(0, sizeof mask, &mask) == 0) {
-    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
-      if (CPU_ISSET(static_cast<std::size_t>(cpu), &mask)) cpus.push_back(cpu);
-    }
-  }
-#endif
-  return cpus;
 }
 
 std::vector<ChildPlan> plan_children(const ClusterConfig& c) { return plan_children(c, allowed_cpus()); }

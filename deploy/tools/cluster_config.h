@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "common/process/child_process.h"
 #include "common/process/supervisor.h"
 
 namespace mact::launch {
@@ -111,7 +112,7 @@ struct ChildPlan {
 std::vector<ChildPlan> plan_children(const ClusterConfig& config);
 std::vector<ChildPlan> plan_children(const ClusterConfig& config, const std::vector<int>& cpus);
 
-/// The CPUs this process may run on, ascending (Linux; elsewhere empty).
-std::vector<int> allowed_cpus();
+/// The CPUs this process may run on (process::allowed_cpus).
+using process::allowed_cpus;
 
 }  // namespace mact::launch
