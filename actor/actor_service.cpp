@@ -279,7 +279,9 @@ void ActorService::run() {
     }
     if (counters_.env_steps < config_.warmup_env_steps) {
       rollout.act_random(rng);
-      rollout.step(0);
+      // The version the actor holds (0 before the first): what the learner
+      // measures policy lag (and max_policy_lag) by is the time a step waited.
+      rollout.step(counters_.policy_version);
     } else {
       rollout.act_sample(*policy, rng);
       rollout.step(counters_.policy_version);

@@ -242,13 +242,34 @@ void LearnerService::run() {
     run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", p.beta, core.mean_policy_lag(),
                               PolicySelector::describe(c)), {});
   };
-  auto publish_stats = [&](Clock::time_point now) {
-    const double dt = std::chrono::duration<double>(now - last_stats).count();
+  // periodic: the stats_period sample, which also starts a new window;
+  // otherwise an extra sample (the actors' pause flag changed), with
+  // the last window's rate and policy lag (versions behind of the steps taken
+  // in it; the window before when none came).
+  float stats_updates_per_second = 0.0f;
+  float stats_policy_lag = 0.0f;
+  double stats_lag_sum = 0.0;
+  std::uint64_t stats_lag_steps = 0;
+  auto publish_stats = [&](Clock::time_point now, bool periodic) {
+    if (periodic) {
+      const double dt = std::chrono::duration<double>(now - last_stats).count();
+      stats_updates_per_second = dt > 0 ? static_cast<float>(static_cast<double>(core.updates() - last_stats_updates) / dt)
+                                  : 0.0f;
+      last_stats = now;
+      last_stats_updates = core.updates();
+      const LearnerCounters& lc = core.counters();
+      if (lc.lag_steps > stats_lag_steps) {
+        stats_policy_lag = static_cast<float>((lc.lag_sum - stats_lag_sum) /
+                                              static_cast<double>(lc.lag_steps - stats_lag_steps));
+      }
+      stats_lag_sum = lc.lag_sum;
+      stats_lag_steps = lc.lag_steps;
+    }
     const common::BufferCounters& b = core.buffer().counters();
     const LearnerCounters& l = core.counters();
     stats_msg.policy_version(core.policy_version());
     stats_msg.updates(static_cast<std::uint64_t>(core.updates()));
-    stats_msg.updates_per_second(dt > 0 ? static_cast<float>(static_cast<double>(core.updates() - last_stats_updates) / dt) : 0.0f);
+    stats_msg.updates_per_second(stats_updates_per_second);
     stats_msg.critic_loss(core.last_stats().critic_loss);
     stats_msg.actor_loss(core.last_stats().actor_loss);
     stats_msg.alpha(core.sac().alpha());
@@ -258,7 +279,7 @@ void LearnerService::run() {
     stats_msg.buffer_agents(static_cast<std::uint32_t>(core.buffer().num_segments()));
     stats_msg.transitions_received(l.transitions_received);
     stats_msg.transitions_dropped(b.steps_dropped);
-    stats_msg.policy_lag(static_cast<float>(core.mean_policy_lag()));
+    stats_msg.policy_lag(stats_policy_lag);
     stats_msg.stamp_ns(dds::now_ns());
     stats_msg.incarnation(state.incarnation);
     stats_msg.beta_version(state.beta_version);
@@ -285,8 +306,6 @@ void LearnerService::run() {
     stats_msg.gaps(b.gaps);
     stats_msg.checkpoints_written(counters_.checkpoints_written);
     stats_writer.write(stats_msg);
-    last_stats = now;
-    last_stats_updates = core.updates();
   };
 
   spdlog::info("learner: {} on {}-agent arenas, obs dim {}, budget {} env steps, {} updates per env step, domain {}",
@@ -297,6 +316,7 @@ void LearnerService::run() {
   // Takes the samples DDS holds into staging, whole (a sample is one actor's
   // chunks of one step), until `max` chunks are taken; decoded, undecodable
   // chunks counted and dropped. Returns how many chunks it took.
+  std::size_t staging_peak = 0;  // most chunks staging held at once
   auto take_chunks = [&](std::size_t max) {
     std::size_t taken = 0;
     while (taken < max && staging.size() < kStagingMax && chunk_reader.take(batch_msg)) {
@@ -306,6 +326,7 @@ void LearnerService::run() {
       dropped[static_cast<std::size_t>(common::ChunkStatus::kBadDims)] += decoded.bad_dims;
       dropped[static_cast<std::size_t>(common::ChunkStatus::kBadSize)] += decoded.bad_size;
     }
+    staging_peak = std::max(staging_peak, staging.size());
     return taken;
   };
   // Staging's first chunk into the buffer (or its drop counters).
@@ -331,6 +352,33 @@ void LearnerService::run() {
     staging.pop_front();
   };
 
+  // Actors pause while staging is above its high-water mark
+  // (mact/learner_stats.inserts_waiting); they are told at once.
+  auto set_inserts_waiting = [&](bool waiting) {
+    if (waiting == inserts_waiting) return;
+    inserts_waiting = waiting;
+    publish_stats(Clock::now(), false);
+  };
+  // Takes what DDS holds into staging (up to 256 chunks a call), so that the
+  // reader's history never sits full (Fast DDS scans a full history on every
+  // re-sent sample: docs/BENCHMARKS.md); the rate limiter gates staging -> buffer;
+  // then pauses or resumes the actors (hysteresis: pause above the high-water
+  // mark, go on below half of it). At kStagingMax the learner stops taking
+  // and DDS's own backpressure holds the actors. Runs between any two
+  // updates: free-running actors step several times faster than the
+  // learner, and a learner that looked at staging once per 16 updates let it
+  // run to ~900 chunks past a mark of 4, each ~one update of policy lag.
+  auto pump = [&] {
+    const std::size_t taken = take_chunks(256);
+    while (!staging.empty() && limiter.can_insert()) ingest_front();
+    const auto high_water = static_cast<std::size_t>(sc.staging_high_water);
+    if (staging.size() > high_water) set_inserts_waiting(true);
+    if (staging.size() < (high_water + 1) / 2) set_inserts_waiting(false);
+    return taken;
+  };
+
+  double progress_lag_sum = 0.0;
+  std::uint64_t progress_lag_steps = 0;
   while (!stop_.load() && state.env_steps < config_.env_steps) {
     while (beta_reader.take(beta_msg)) {
       const double beta = beta_msg.mixup_beta();
@@ -346,22 +394,7 @@ void LearnerService::run() {
       ++counters_.betas_applied;
     }
 
-    // Take every chunk DDS holds into staging at once, so that the reader's
-    // history never sits full (Fast DDS scans a full history on every
-    // re-sent sample: docs/BENCHMARKS.md); the rate limiter gates staging ->
-    // buffer, and actors pause while staging is above its high-water mark
-    // (mact/learner_stats.inserts_waiting). At kStagingMax the learner stops
-    // taking and DDS's own backpressure holds the actors.
-    const std::size_t taken = take_chunks(256);
-    while (!staging.empty() && limiter.can_insert()) ingest_front();
-    const bool was_waiting = inserts_waiting;
-    // Hysteresis: pause above the high-water mark, go on below half of it.
-    const auto high_water = static_cast<std::size_t>(sc.staging_high_water);
-    if (staging.size() > high_water) inserts_waiting = true;
-    if (staging.size() < (high_water + 1) / 2) inserts_waiting = false;
-    // Tell the actors at once when they must pause or may go on.
-    if (inserts_waiting != was_waiting) publish_stats(Clock::now());
-
+    const std::size_t taken = pump();
     int updated = 0;
     updates_waiting = !limiter.can_update() && core.can_update();
     while (updated < 16 && limiter.can_update() && core.can_update()) {
@@ -370,23 +403,33 @@ void LearnerService::run() {
       ++updated;
       if (core.updates() % sc.policy_every == 0) publish_policy();
       if (core.updates() % sc.checkpoint_every == 0) checkpoint();
+      pump();
     }
     if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(1));
 
     if (state.env_steps >= state.next_eval) {
+      // No chunk is taken while the learner evaluates: the actors pause
+      // rather than pile up steps that would then wait behind the others.
+      set_inserts_waiting(true);
       evaluate_now();
       state.next_eval += config_.eval_every;
     }
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now);
+    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now, true);
     double steps_per_second = 0.0;
     double updates_per_second = 0.0;
     if (run.progress_due(state.env_steps, core.updates(), steps_per_second, updates_per_second)) {
+      // The policy lag of the chunks taken since the last line, and since the start.
+      const LearnerCounters& lc = core.counters();
+      const double window_steps = static_cast<double>(lc.lag_steps - progress_lag_steps);
+      const double window_lag = window_steps > 0 ? (lc.lag_sum - progress_lag_sum) / window_steps : 0.0;
+      progress_lag_sum = lc.lag_sum;
+      progress_lag_steps = lc.lag_steps;
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  q {:.2f}  "
-                   "alpha {:.4f}  beta {:.3f}  lag {:.1f}  ratio {:.3f}{}{}",
+                   "alpha {:.4f}  beta {:.3f}  lag {:.1f} (mean {:.1f})  ratio {:.3f}{}{}",
                    state.env_steps, 100.0 * static_cast<double>(state.env_steps) / static_cast<double>(config_.env_steps),
                    steps_per_second, updates_per_second, core.buffer().size(), core.last_stats().mean_q,
-                   core.sac().alpha(), core.beta(), core.mean_policy_lag(), limiter.ratio(),
+                   core.sac().alpha(), core.beta(), window_lag, core.mean_policy_lag(), limiter.ratio(),
                    inserts_waiting ? "  (actors wait)" : "", updates_waiting ? "  (updates wait)" : "");
     }
   }
@@ -413,7 +456,7 @@ void LearnerService::run() {
   checkpoint();
   selector.write_final(core.sac().policy());
   core.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
-  publish_stats(Clock::now());
+  publish_stats(Clock::now(), true);
   policy_writer.wait_for_acknowledgments(std::chrono::seconds(1));
   const common::BufferCounters& b = core.buffer().counters();
   const double ingest_seconds = std::chrono::duration<double>(last_accept - first_accept).count();
@@ -429,12 +472,13 @@ void LearnerService::run() {
   }
   spdlog::info("learner: done: {} env steps, {} updates, {} chunks accepted of {} ({} undecodable, {} refused by "
                "the buffer, {} stale, {} bad version), {} gaps, policy version {}, {:.0f} s; wrote {}/curve.csv, "
-               "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations",
+               "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations; "
+               "policy lag {:.1f} versions (mean); staging peak {} chunks (high-water mark {})",
                state.env_steps, core.updates(), counters_.chunks_accepted,
                counters_.chunks_received + counters_.chunks_undecodable, counters_.chunks_undecodable,
                b.dropped_total(), core.counters().dropped_stale, core.counters().dropped_bad_version, b.gaps,
                core.policy_version(), run.seconds(), config_.output_dir, counters_.betas_applied,
-               b.new_incarnations);
+               b.new_incarnations, core.mean_policy_lag(), staging_peak, sc.staging_high_water);
 }
 
 }  // namespace mact::learner

@@ -16,7 +16,7 @@ uint64 buffer_transitions       # transitions held, all agents
 uint32 buffer_agents            # per-agent buffers
 uint64 transitions_received
 uint64 transitions_dropped      # refused as invalid or stale
-float32 policy_lag              # mean versions behind of received transitions
+float32 policy_lag              # mean versions behind of the transitions received since the last periodic sample
 int64 stamp_ns                  # system clock, ns since the Unix epoch
 uint32 incarnation              # of the learner (grows on each restart from a checkpoint)
 uint64 beta_version             # newest mact/beta applied (0: none yet, the configured default)

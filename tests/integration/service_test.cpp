@@ -401,6 +401,34 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
                                    << log("learner");
 }
 
+// The learner looks at its staging between any two updates, so actors that
+// step far faster than it trains pause at once and the policy lag stays small: with 1-step chunks and a mark of 8 chunks
+// 0.6-0.7 versions (30-35 updates). When it looked once per 16 updates the
+// same run had 3.0-3.1. Staging's peak still depends on the scheduler (640-1,280 chunks
+// with both processes on one CPU: a 4-arena actor with random actions steps
+// ~16 times while the learner waits for its turn), so it is logged, not bounded.
+// Random warm-up steps carry the version the actor holds, so they count too.
+TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
+  constexpr std::uint32_t kDomain = 66;
+  constexpr int kHighWater = 8;
+  const std::string config = dir_.file("staging.yaml");
+  std::ofstream(config) << "base: " << kConfig << "\nservice: {staging_high_water: " << kHighWater
+                        << ", chunk_length: 1}\n";
+  start("learner", {kBin + "/learner/mact_learner", "-c", config, "--domain", std::to_string(kDomain), "-o", out(),
+                    "--eval-every", "100000000", "-n", "4000", "--update-threads", "1"});
+  start("actor_1", {kBin + "/actor/mact_actor", "-c", config, "--domain", std::to_string(kDomain), "--actor-id", "1"});
+  ChildProcess& l = child("learner");
+  ASSERT_TRUE(wait_until([&] { return !l.running(); }, seconds(120))) << log("learner");
+  EXPECT_EQ(process::exit_code(*l.exit_status()), 0) << log("learner");
+  const auto done = wait_for_log("learner", R"(policy lag ([0-9.]+) versions \(mean\); staging peak (\d+) chunks)",
+                                 seconds(5));
+  ASSERT_TRUE(done);
+  const double lag = std::stod((*done)[1].str());
+  const std::uint64_t peak = number(*done, 2);
+  EXPECT_GT(peak, static_cast<std::uint64_t>(kHighWater)) << "the actor was not faster than the learner: nothing tested";
+  EXPECT_LT(lag, 1.5) << "versions (a version per 50 updates); learner log:\n" << log("learner");
+}
+
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)
 // counts the episodes and stats the service publishes, under the plain names
 // and, with service.ros2_names, the ROS 2 names.
