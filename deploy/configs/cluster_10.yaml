@@ -9,14 +9,16 @@
 bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
 output_dir: runs/cluster_10
 domain: 0
-# The learner's update on ONE thread, the discriminator at normal priority:
-# with two update threads (and the discriminator under SCHED_IDLE) the cluster
-# trains 1.42x as fast as one process, but none of three runs ended inside
-# the target, and on the paired seed (23) this timing did (100% / 0.44%
-# against 62% / 1.11%; docs/RESULTS.md section 25). The fast timing:
-# experiments/cluster_10_two_update_threads.yaml.
-learner: {config: deploy/configs/train_10_cluster.yaml, extra_args: [--update-threads, "1"]}
-discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true}
+# The learner's update on two threads (service.update_threads 0 = auto: 2
+# where the learner may use more than one CPU; with pin_learner the helper
+# runs on the CPUs beside the learner's), the discriminator on idle CPU time
+# (SCHED_IDLE) so that it does not delay that helper: 1.3-1.4x one process's
+# wall-clock (docs/BENCHMARKS.md, "Learner updates/s"). Its runs learned as
+# the one-thread timing's once the learner kept its staging mark (the same
+# policy lag for both; docs/RESULTS.md section 26). The one-thread timing:
+# experiments/cluster_10_one_update_thread.yaml.
+learner: {config: deploy/configs/train_10_cluster.yaml}
+discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: true}
 # Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
 # in-process trainer steps them (so the two train on the same data shape).
 actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}

@@ -237,9 +237,20 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
-  // The learner's update on one thread, nothing under SCHED_IDLE: the timing whose runs learned
-  // (docs/RESULTS.md section 25; experiments/cluster_10_two_update_threads.yaml is the fast one).
+  // The learner's update on the threads the machine gives it (service.update_threads 0: two on
+  // two cores), the discriminator alone under SCHED_IDLE (docs/RESULTS.md section 26).
   EXPECT_TRUE(config.pin_learner);
+  const std::vector<std::string>& argv = plans[0].spec.argv;
+  EXPECT_EQ(std::find(argv.begin(), argv.end(), "--update-threads"), argv.end());
+  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
+}
+
+TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_one_update_thread.yaml");
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  EXPECT_EQ(config.learner.config, "deploy/configs/train_10_cluster.yaml");
   const std::vector<std::string>& argv = plans[0].spec.argv;
   const auto flag = std::find(argv.begin(), argv.end(), "--update-threads");
   ASSERT_NE(flag, argv.end());
