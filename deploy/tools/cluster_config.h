@@ -29,7 +29,7 @@ struct RoleConfig {
   /// no repeats); empty (the default): the launcher's own set.
   std::vector<int> cpus;
   /// Linux: the role's processes run under SCHED_IDLE (process::ProcessSpec::
-  /// idle_priority): only on CPU time nothing else wants. experiments/cluster_10_two_update_threads.yaml
+  /// idle_priority): only on CPU time nothing else wants. cluster_10.yaml
   /// sets it for the discriminator (docs/BENCHMARKS.md, "Learner updates/s").
   bool idle_priority = false;
 };

@@ -1,0 +1,4 @@
+base: /work/runs/s14/swap2.yaml
+learner: {config: /work/runs/s14/lowlag_train.yaml}
+discriminator: {config: /work/runs/s14/lowlag_train.yaml}
+actors: {config: /work/runs/s14/lowlag_train.yaml}
