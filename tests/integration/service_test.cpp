@@ -402,11 +402,12 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
 }
 
 // The learner looks at its staging between any two updates, so actors that
-// step far faster than it trains pause at once and the policy lag stays small: with 1-step chunks and a mark of 8 chunks
-// 0.6-0.7 versions (30-35 updates). When it looked once per 16 updates the
-// same run had 3.0-3.1. Staging's peak still depends on the scheduler (640-1,280 chunks
-// with both processes on one CPU: a 4-arena actor with random actions steps
-// ~16 times while the learner waits for its turn), so it is logged, not bounded.
+// step far faster than it trains pause at once and the policy lag stays
+// small: with 1-step chunks and a mark of 8 chunks 0.6-0.7 versions (30-35
+// updates). When it looked once per 16 updates the same run had 3.0-3.1.
+// Staging's peak still depends on the scheduler (640-1,280 chunks with both
+// processes on one CPU: a 4-arena actor with random actions steps ~16 times
+// while the learner waits for its turn), so it is logged, not bounded.
 // Random warm-up steps carry the version the actor holds, so they count too.
 TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
   constexpr std::uint32_t kDomain = 66;
