@@ -12,7 +12,7 @@ domain: 0
 # The learner's update on two threads (service.update_threads 0 = auto: 2
 # where the learner may use more than one CPU; with pin_learner the helper
 # runs on the CPUs beside the learner's), the discriminator on idle CPU time
-# (SCHED_IDLE) so that it does not delay that helper: 1.3-1.4x one process's
+# (SCHED_IDLE) so that it does not delay that helper: 1.26-1.53x one process's
 # wall-clock (docs/BENCHMARKS.md, "Learner updates/s"). Its runs learned as
 # the one-thread timing's once the learner kept its staging mark (the same
 # policy lag for both; docs/RESULTS.md section 26). The one-thread timing:
