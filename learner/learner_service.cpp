@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
@@ -39,6 +40,23 @@ namespace {
 // (service.staging_high_water) actors are asked to pause; at the maximum the
 // learner stops taking.
 constexpr std::size_t kStagingMax = 2048;
+
+// The mean policy lag (versions) of the steps ingested since the last call
+// (LearnerCounters' running sums); nullopt when none came.
+class LagWindow {
+ public:
+  std::optional<double> next(const LearnerCounters& c) {
+    std::optional<double> mean;
+    if (c.lag_steps > steps_) mean = (c.lag_sum - sum_) / static_cast<double>(c.lag_steps - steps_);
+    sum_ = c.lag_sum;
+    steps_ = c.lag_steps;
+    return mean;
+  }
+
+ private:
+  double sum_ = 0.0;
+  std::uint64_t steps_ = 0;
+};
 
 constexpr char kLearnerMagic[8] = "MACTLRN";
 constexpr std::uint32_t kLearnerFormatVersion = 1;
@@ -248,8 +266,7 @@ void LearnerService::run() {
   // in it; the window before when none came).
   float stats_updates_per_second = 0.0f;
   float stats_policy_lag = 0.0f;
-  double stats_lag_sum = 0.0;
-  std::uint64_t stats_lag_steps = 0;
+  LagWindow stats_lag;
   auto publish_stats = [&](Clock::time_point now, bool periodic) {
     if (periodic) {
       const double dt = std::chrono::duration<double>(now - last_stats).count();
@@ -257,13 +274,7 @@ void LearnerService::run() {
                                   : 0.0f;
       last_stats = now;
       last_stats_updates = core.updates();
-      const LearnerCounters& lc = core.counters();
-      if (lc.lag_steps > stats_lag_steps) {
-        stats_policy_lag = static_cast<float>((lc.lag_sum - stats_lag_sum) /
-                                              static_cast<double>(lc.lag_steps - stats_lag_steps));
-      }
-      stats_lag_sum = lc.lag_sum;
-      stats_lag_steps = lc.lag_steps;
+      if (const std::optional<double> lag = stats_lag.next(core.counters())) stats_policy_lag = static_cast<float>(*lag);
     }
     const common::BufferCounters& b = core.buffer().counters();
     const LearnerCounters& l = core.counters();
@@ -377,8 +388,7 @@ void LearnerService::run() {
     return taken;
   };
 
-  double progress_lag_sum = 0.0;
-  std::uint64_t progress_lag_steps = 0;
+  LagWindow progress_lag;
   while (!stop_.load() && state.env_steps < config_.env_steps) {
     while (beta_reader.take(beta_msg)) {
       const double beta = beta_msg.mixup_beta();
@@ -420,11 +430,7 @@ void LearnerService::run() {
     double updates_per_second = 0.0;
     if (run.progress_due(state.env_steps, core.updates(), steps_per_second, updates_per_second)) {
       // The policy lag of the chunks taken since the last line, and since the start.
-      const LearnerCounters& lc = core.counters();
-      const double window_steps = static_cast<double>(lc.lag_steps - progress_lag_steps);
-      const double window_lag = window_steps > 0 ? (lc.lag_sum - progress_lag_sum) / window_steps : 0.0;
-      progress_lag_sum = lc.lag_sum;
-      progress_lag_steps = lc.lag_steps;
+      const double window_lag = progress_lag.next(core.counters()).value_or(0.0);
       spdlog::info("{:>9} env steps ({:4.1f}%)  {:6.0f} env steps/s  {:5.0f} updates/s  buffer {}  q {:.2f}  "
                    "alpha {:.4f}  beta {:.3f}  lag {:.1f} (mean {:.1f})  ratio {:.3f}{}{}",
                    state.env_steps, 100.0 * static_cast<double>(state.env_steps) / static_cast<double>(config_.env_steps),
