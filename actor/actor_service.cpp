@@ -151,18 +151,19 @@ void ActorService::run() {
     }
   };
   // The learner asks actors to pause while its staging is above its
-  // high-water mark (mact/learner_stats.inserts_waiting); a pause older than
-  // 2 s is ignored (lost stats, or the learner gone), and DDS's reliable
-  // backpressure still holds.
+  // high-water mark, and while it evaluates or writes a checkpoint
+  // (mact/learner_stats.inserts_waiting, sent when it changes and in every
+  // periodic sample). The pause holds as long as the learner's stats writer
+  // is matched, however long it stays busy: an actor that resumed after 2 s
+  // of silence (the rule until now) ran ahead of a learner writing a large
+  // checkpoint, and its steps then waited behind the others. A learner gone
+  // (its writer unmatched: the 3 s lease of the profiles) pauses no one; a
+  // lost best-effort sample is corrected by the next periodic one.
   bool learner_paused = false;
-  auto pause_seen = Clock::now();
   mact::msg::LearnerStats learner_stats_msg;
   auto learner_pausing = [&] {
-    while (learner_stats_reader.take(learner_stats_msg)) {
-      learner_paused = learner_stats_msg.inserts_waiting();
-      pause_seen = Clock::now();
-    }
-    if (learner_paused && Clock::now() - pause_seen > std::chrono::seconds(2)) learner_paused = false;
+    while (learner_stats_reader.take(learner_stats_msg)) learner_paused = learner_stats_msg.inserts_waiting();
+    if (learner_paused && learner_stats_reader.matched_writers() == 0) learner_paused = false;
     return learner_paused;
   };
   auto learner_present = [&] {

@@ -412,7 +412,11 @@ void LearnerService::run() {
       limiter.updated();
       ++updated;
       if (core.updates() % sc.policy_every == 0) publish_policy();
-      if (core.updates() % sc.checkpoint_every == 0) checkpoint();
+      if (core.updates() % sc.checkpoint_every == 0) {
+        // As for an evaluation: the actors wait while the learner writes.
+        set_inserts_waiting(true);
+        checkpoint();
+      }
       pump();
     }
     if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(1));

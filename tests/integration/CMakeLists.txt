@@ -3,7 +3,7 @@
 # namespace (run_isolated.sh; skipped, never run on the host network, where no
 # namespace can be made).
 add_executable(service_test service_test.cpp)
-target_link_libraries(service_test PRIVATE mact::dds mact::idl mact::process
+target_link_libraries(service_test PRIVATE mact::dds mact::dds_messages mact::sim mact::nn mact::idl mact::process
   GTest::gtest GTest::gtest_main mact_warnings)
 target_include_directories(service_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(service_test PRIVATE MACT_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -30,10 +30,15 @@
 #include <set>
 
 #include "common/dds/endpoint.h"
+#include "common/dds/messages.h"
 #include "common/dds/participant.h"
 #include "common/dds/profiles.h"
 #include "common/dds/topics.h"
+#include "common/nn/gaussian_policy.h"
 #include "common/process/child_process.h"
+#include "common/sim/arena.h"
+#include "common/sim/scenario_config.h"
+#include "common/util/rng.h"
 #include "idl/policyPubSubTypes.h"
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
@@ -428,6 +433,75 @@ TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
   const std::uint64_t peak = number(*done, 2);
   EXPECT_GT(peak, static_cast<std::uint64_t>(kHighWater)) << "the actor was not faster than the learner: nothing tested";
   EXPECT_LT(lag, 1.5) << "versions (a version per 50 updates); learner log:\n" << log("learner");
+}
+
+// The learner pauses its actors while it evaluates or writes a checkpoint,
+// and a checkpoint holding a large buffer takes seconds, during which it
+// sends no stats. Here the test plays the learner (a policy, a transitions
+// reader, a stats writer): after one pause sample and 5 s of silence the
+// actor has still sent nothing (until now it resumed after 2 s without a
+// sample and ran ahead); it goes on when told, and when the learner's stats
+// writer goes away while it is paused.
+TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
+  constexpr std::uint32_t kDomain = 67;
+  dds::Participant participant(kDomain);
+  dds::Reader<mact::msg::TransitionBatchPubSubType> transitions(
+      participant, dds::topic_name(dds::kTransitionsTopic), dds::kTransitionsQos.reader);
+  dds::Writer<mact::msg::PolicyPubSubType> policy_writer(participant, dds::topic_name(dds::kPolicyTopic),
+                                                        dds::kPolicyQos.writer);
+  auto stats_writer = std::make_unique<dds::Writer<mact::msg::LearnerStatsPubSubType>>(
+      participant, dds::topic_name(dds::kLearnerStatsTopic), dds::kStatsQos.writer);
+  const common::Arena arena(common::load_scenario_config("deploy/configs/scenario_10.yaml"));
+  common::Rng rng(1);
+  const common::GaussianPolicy policy(arena.obs_dim(), common::Arena::kActionDim, {64, 64},
+                                      arena.obs_spec().hash(), rng);
+  mact::msg::Policy policy_msg;
+  dds::to_msg(policy, 1, 0, policy_msg);
+  ASSERT_TRUE(policy_writer.write(policy_msg));
+
+  actor(kDomain, 1);
+  // Every sample is taken at once, so that DDS's backpressure never stops the actor.
+  std::uint64_t received = 0;
+  auto take = [&] {
+    std::uint64_t n = 0;
+    mact::msg::TransitionBatch batch;
+    while (transitions.take(batch)) n += batch.chunks().size();
+    received += n;
+    return n;
+  };
+  auto tell = [&](bool waiting) {
+    mact::msg::LearnerStats stats;
+    stats.inserts_waiting(waiting);
+    for (int k = 0; k < 3; ++k) {  // best effort: three times
+      ASSERT_TRUE(stats_writer->write(stats));
+      std::this_thread::sleep_for(milliseconds(5));
+    }
+  };
+  auto take_for = [&](milliseconds span) {
+    std::uint64_t n = 0;
+    wait_until([&] {
+      n += take();
+      return false;
+    }, span);
+    return n;
+  };
+  tell(false);
+  ASSERT_TRUE(wait_until([&] { return take() > 0 && received > 2000; }, seconds(60))) << log("actor_1");
+
+  tell(true);
+  take_for(milliseconds(1000));  // what was on its way when the pause came
+  EXPECT_EQ(take_for(milliseconds(5000)), 0u) << "chunks sent while the learner was busy; actor log:\n"
+                                              << log("actor_1");
+
+  tell(false);
+  ASSERT_TRUE(wait_until([&] { return take() > 0; }, seconds(10))) << "the actor goes on when told";
+
+  tell(true);
+  take_for(milliseconds(500));
+  ASSERT_EQ(take_for(milliseconds(1000)), 0u) << log("actor_1");
+  stats_writer.reset();  // the learner's stats writer goes, its policy and transitions stay
+  EXPECT_TRUE(wait_until([&] { return take() > 0; }, seconds(10)))
+      << "a learner gone pauses no one; actor log:\n" << log("actor_1");
 }
 
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)
