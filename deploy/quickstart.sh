@@ -12,7 +12,7 @@ bash deploy/build.sh
 BUILD_DIR=${MACT_BUILD_DIR:-build}
 echo "== simulator: go-to-goal controller, 10 agents, 5 episodes"
 "$BUILD_DIR/actor/mact_simulate" --config deploy/configs/scenario_10.yaml --episodes 5
-echo "== training MACT's two-stage recipe on a local cluster (deploy/configs/cluster_10.yaml -> train_10_cluster.yaml); Ctrl-C stops early and still writes results"
+echo "== training MACT's two-stage recipe on a local cluster (deploy/configs/cluster_10.yaml -> train_10_cluster.yaml: train_10.yaml, every step its own chunk); Ctrl-C stops early and still writes results"
 # A checkpoint left by an earlier run would be resumed: start afresh.
 rm -f runs/quickstart/learner_checkpoint.bin
 "$BUILD_DIR/deploy/tools/mact_launch" --config deploy/configs/cluster_10.yaml --output-dir runs/quickstart "$@"

@@ -233,7 +233,7 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(plans[0].spec.argv[0], "build/learner/mact_learner");
   EXPECT_EQ(plans[3].spec.log_path, "runs/cluster_10/logs/actor_2.log");
-  // Every process reads the cluster's recipe (docs/RESULTS.md section 22).
+  // Every process reads the cluster's recipe (docs/RESULTS.md section 27).
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
@@ -257,6 +257,17 @@ TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
   ASSERT_NE(flag + 1, argv.end());
   EXPECT_EQ(*(flag + 1), "1");
   for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+}
+
+// The cluster's recipe of RESULTS sections 22-26, kept as an experiment.
+TEST(ShippedClusterConfigTest, EarlierRecipeOverlayPointsEveryProcessAtIt) {
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_actor_1e-4.yaml");
+  ASSERT_EQ(plan_children(config).size(), 4u);
+  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
+    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_actor_1e-4.yaml");
+  }
+  EXPECT_EQ(config.output_dir, "runs/experiments/cluster_10_actor_1e-4");
 }
 
 }  // namespace

@@ -59,10 +59,12 @@ void compare_trees(const YAML::Node& a, const YAML::Node& b, const std::string& 
 
 // Where stage k of two staged configs differs, leaving out the paths that
 // follow each config's own folder (output_dir, init_checkpoint).
-std::vector<std::string> stage_differences(const StagedTrainingPlan& a, const StagedTrainingPlan& b, std::size_t k) {
+std::vector<std::string> stage_differences(const StagedTrainingPlan& a, const StagedTrainingPlan& b, std::size_t k,
+                                           bool skip_service = false) {
   std::vector<std::string> differences;
-  compare_trees(a.stages[k].effective, b.stages[k].effective, a.stages[k].name, {"output_dir", "init_checkpoint"},
-                differences);
+  std::vector<std::string> skip = {"output_dir", "init_checkpoint"};
+  if (skip_service) skip.push_back("service");
+  compare_trees(a.stages[k].effective, b.stages[k].effective, a.stages[k].name, skip, differences);
   return differences;
 }
 
@@ -211,20 +213,52 @@ TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
 }
 
 // The cluster's recipe (train_10_cluster.yaml, what cluster_10.yaml's processes
-// read) is train_10.yaml's with the first stage's actor at 1e-4 and nothing
-// else (docs/RESULTS.md section 22).
-TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithASlowerFirstStageActor) {
+// read) is train_10.yaml's learning recipe unchanged plus the service's
+// hand-over: every step its own chunk, the actors paused at 64 staged chunks,
+// a rate band of 20 updates (docs/RESULTS.md section 27).
+TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAOneStepHandOver) {
   const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
   const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
   ASSERT_EQ(cluster.stages.size(), 2u);
-  const std::vector<std::string> first = stage_differences(cluster, ten, 0);
+  const common::dds::ServiceConfig defaults;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::vector<std::string> learning = stage_differences(cluster, ten, k, true);
+    EXPECT_TRUE(learning.empty()) << ::testing::PrintToString(learning);
+    const std::vector<std::string> all = stage_differences(cluster, ten, k);
+    ASSERT_EQ(all.size(), 1u) << ::testing::PrintToString(all);
+    EXPECT_NE(all[0].find("service"), std::string::npos) << all[0];
+    const common::dds::ServiceConfig& service = cluster.stages[k].config.service;
+    EXPECT_EQ(service.chunk_length, 1);
+    EXPECT_EQ(service.staging_high_water, 64);
+    EXPECT_EQ(service.rate_error_buffer, 20.0);
+    EXPECT_EQ(service.policy_every, defaults.policy_every);
+    EXPECT_EQ(ten.stages[k].config.service.chunk_length, defaults.chunk_length);
+  }
+  EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
+  EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
+}
+
+// The cluster's recipe until section 27 (an experiment now): the first
+// stage's actor at 1e-4 on the service's default hand-over (RESULTS 22-26).
+TEST(TrainingStagesTest, EarlierClusterRecipeIsTheTenAgentRecipeWithASlowerFirstStageActor) {
+  const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
+  const StagedTrainingPlan old =
+      load_training_stages("deploy/configs/experiments/train_10_cluster_actor_1e-4.yaml");
+  ASSERT_EQ(old.stages.size(), 2u);
+  const std::vector<std::string> first = stage_differences(old, ten, 0, true);
   ASSERT_EQ(first.size(), 1u) << ::testing::PrintToString(first);
   EXPECT_NE(first[0].find("actor_learning_rate"), std::string::npos) << first[0];
-  EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 1.0e-4f);
-  EXPECT_EQ(ten.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
-  const std::vector<std::string> second = stage_differences(cluster, ten, 1);
+  EXPECT_EQ(old.stages[0].config.sac.actor_learning_rate, 1.0e-4f);
+  const std::vector<std::string> second = stage_differences(old, ten, 1, true);
   EXPECT_TRUE(second.empty()) << ::testing::PrintToString(second);
-  EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
+  // The service's defaults restated over train_10_cluster.yaml's hand-over.
+  const common::dds::ServiceConfig defaults;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const common::dds::ServiceConfig& service = old.stages[k].config.service;
+    EXPECT_EQ(service.chunk_length, defaults.chunk_length);
+    EXPECT_EQ(service.staging_high_water, defaults.staging_high_water);
+    EXPECT_EQ(service.rate_error_buffer, defaults.rate_error_buffer);
+  }
 }
 
 // The default recipes (train_10.yaml, train_5.yaml): the numbers that make them.

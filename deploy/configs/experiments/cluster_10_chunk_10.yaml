@@ -1,5 +1,6 @@
 # Experiment (docs/RESULTS.md section 20): the README's local cluster
-# (cluster_10.yaml) with 10-step transition chunks instead of the default 50:
+# (cluster_10.yaml) with 10-step transition chunks instead of its recipe's (50 in section 20,
+# 1 since section 27):
 # each agent's steps reach the learner sooner (one process hands over every
 # step at once; chunks of 200 learned worse, docs/BENCHMARKS.md).
 #   build/deploy/tools/mact_launch -c deploy/configs/experiments/cluster_10_chunk_10.yaml -s 1 \

@@ -1,6 +1,7 @@
 # Experiment (docs/BENCHMARKS.md, "Transitions delivered"): the README's local
 # cluster (cluster_10.yaml: the default recipe, learner, discriminator, 2
-# actors x 2 arenas) with 200-step transition chunks instead of the default 50:
+# actors x 2 arenas) with 200-step transition chunks instead of its recipe's (50 then, 1 since
+# RESULTS section 27):
 # does the recipe learn the same when each agent's steps reach the learner in
 # larger, later batches?
 #   build/deploy/tools/mact_launch -c deploy/configs/experiments/cluster_10_chunk_200.yaml -o runs/cluster_chunk_200_s1

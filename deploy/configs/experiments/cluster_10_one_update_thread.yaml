@@ -1,7 +1,8 @@
 # Experiment (docs/RESULTS.md sections 25, 26): the README's local cluster
 # with the learner's update on one thread and the discriminator at normal
 # priority, the timing before two update threads became the default:
-# 742-758 s for the recipe against 853 s in one process (1.13x).
+# 742-758 s for the recipe of sections 22-26 against 853 s in one process
+# (1.13x).
 #   unshare -n sh -c 'ip link set lo up && exec build/deploy/tools/mact_launch \
 #     -c deploy/configs/experiments/cluster_10_one_update_thread.yaml -s 22 -o runs/cluster_one_thread_s22'
 base: deploy/configs/cluster_10.yaml
