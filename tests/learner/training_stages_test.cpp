@@ -251,7 +251,7 @@ TEST(TrainingStagesTest, EarlierClusterRecipeIsTheTenAgentRecipeWithASlowerFirst
   EXPECT_EQ(old.stages[0].config.sac.actor_learning_rate, 1.0e-4f);
   const std::vector<std::string> second = stage_differences(old, ten, 1, true);
   EXPECT_TRUE(second.empty()) << ::testing::PrintToString(second);
-  // The service's defaults restated over train_10_cluster.yaml's hand-over.
+  // The service's defaults (it is based on train_10.yaml, not on train_10_cluster.yaml).
   const common::dds::ServiceConfig defaults;
   for (std::size_t k = 0; k < 2; ++k) {
     const common::dds::ServiceConfig& service = old.stages[k].config.service;

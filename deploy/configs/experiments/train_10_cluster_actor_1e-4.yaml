@@ -5,12 +5,10 @@
 # twelve of twenty-seven runs. Run: experiments/cluster_10_actor_1e-4.yaml.
 # A stage list replaces the base's whole list, so both stages are restated;
 # they differ from train_10.yaml's only in the line marked EXPERIMENT.
-base: deploy/configs/train_10_cluster.yaml
+# On train_10.yaml itself, which has no service: block (the service's
+# defaults), not on train_10_cluster.yaml.
+base: deploy/configs/train_10.yaml
 output_dir: runs/experiments/train_10_cluster_actor_1e-4
-service:
-  chunk_length: 50              # EXPERIMENT: the service's defaults (train_10_cluster.yaml: 1)
-  staging_high_water: 256       # EXPERIMENT: (64)
-  rate_error_buffer: 500        # EXPERIMENT: (20)
 stages:
   - name: stage1
     env_steps: 300000
