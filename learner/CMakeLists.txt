@@ -10,7 +10,7 @@ add_library(mact_learner
 add_library(mact::learner ALIAS mact_learner)
 target_include_directories(mact_learner PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
-target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim Threads::Threads PRIVATE mact_warnings)
+target_link_libraries(mact_learner PUBLIC Eigen3::Eigen mact::util mact::nn mact::replay mact::sim Threads::Threads PRIVATE mact::process mact_warnings)
 
 # In-process trainer: the rollout, the learner step and the discriminator step
 # (common/rollout, learner/, common/energy) wired in one process.

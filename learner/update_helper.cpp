@@ -1,12 +1,9 @@
 #include "learner/update_helper.h"
 
-#include <sched.h>
-
-#include <cerrno>
 #include <chrono>
-#include <cstring>
 
 #include "common/check.h"
+#include "common/process/child_process.h"
 
 namespace mact::learner {
 
@@ -84,18 +81,7 @@ void UpdateHelper::wait() {
 }
 
 void UpdateHelper::loop(std::vector<int> cpus) {
-#ifdef __linux__
-  if (!cpus.empty()) {
-    cpu_set_t mask;
-    CPU_ZERO(&mask);
-    for (const int cpu : cpus) {
-      if (cpu >= 0 && cpu < CPU_SETSIZE) CPU_SET(static_cast<std::size_t>(cpu), &mask);
-    }
-    if (::sched_setaffinity(0, sizeof(mask), &mask) != 0) affinity_error_ = std::strerror(errno);
-  }
-#else
-  if (!cpus.empty()) affinity_error_ = "CPU affinity is Linux only";
-#endif
+  affinity_error_ = process::pin_this_thread(cpus);
   started_.store(true, std::memory_order_release);
   std::uint32_t seen = 0;
   while (true) {

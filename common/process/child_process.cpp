@@ -394,6 +394,24 @@ std::vector<int> allowed_cpus() {
   return cpus;
 }
 
+std::string pin_this_thread(const std::vector<int>& cpus) {
+  if (cpus.empty()) return {};
+#ifdef __linux__
+  cpu_set_t mask;
+  CPU_ZERO(&mask);
+  for (const int cpu : cpus) {
+    if (cpu < 0 || cpu >= CPU_SETSIZE) {
+      return "cpu " + std::to_string(cpu) + " out of [0, " + std::to_string(CPU_SETSIZE) + ")";
+    }
+    CPU_SET(static_cast<std::size_t>(cpu), &mask);
+  }
+  if (::sched_setaffinity(0, sizeof mask, &mask) != 0) return std::strerror(errno);
+  return {};
+#else
+  return "CPU affinity is Linux only";
+#endif
+}
+
 std::string cpu_list(const std::vector<int>& cpus) {
   std::string text;
   for (const int cpu : cpus) {

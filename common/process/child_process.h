@@ -128,4 +128,9 @@ std::vector<int> allowed_cpus();
 /// A CPU set for messages: "0,2,3" ("" when empty).
 std::string cpu_list(const std::vector<int>& cpus);
 
+/// Restricts the calling thread to `cpus` (Linux sched_setaffinity; an empty
+/// set changes nothing). Returns "" on success, else why not (a CPU outside
+/// [0, CPU_SETSIZE), the kernel's refusal, or "CPU affinity is Linux only").
+std::string pin_this_thread(const std::vector<int>& cpus);
+
 }  // namespace mact::process

@@ -4,6 +4,10 @@
 #include <sys/stat.h>
 
 #include <fstream>
+#include <sched.h>
+#include <string>
+#include <thread>
+#include <vector>
 
 #include "tests/common/process/process_test_util.h"
 
@@ -249,6 +253,30 @@ TEST(ChildProcessTest, SignalNames) {
   EXPECT_EQ(signal_name(SIGKILL), "SIGKILL");
   EXPECT_EQ(signal_name(SIGTERM), "SIGTERM");
 }
+
+#ifdef __linux__
+// On a thread of its own, so the test's thread keeps its CPU set.
+TEST(ChildProcessTest, PinThisThreadPinsOrSaysWhyNot) {
+  const std::vector<int> allowed = allowed_cpus();
+  ASSERT_FALSE(allowed.empty());
+  std::string pinned, after, out_of_range, refused, unchanged;
+  std::thread t([&] {
+    pinned = pin_this_thread({allowed.front()});
+    after = cpu_list(allowed_cpus());
+    out_of_range = pin_this_thread({-1});
+    refused = pin_this_thread({CPU_SETSIZE - 1});  // no such CPU here
+    unchanged = cpu_list(allowed_cpus());
+  });
+  t.join();
+  EXPECT_EQ(pinned, "");
+  EXPECT_EQ(after, std::to_string(allowed.front()));
+  EXPECT_NE(out_of_range.find("cpu -1 out of [0, "), std::string::npos) << out_of_range;
+  EXPECT_NE(refused, "");
+  EXPECT_EQ(unchanged, after);  // a refused set leaves the thread where it was
+  EXPECT_EQ(pin_this_thread({}), "");
+  EXPECT_EQ(cpu_list(allowed_cpus()), cpu_list(allowed));
+}
+#endif
 
 }  // namespace
 }  // namespace mact::process
