@@ -32,6 +32,7 @@ void DiscriminatorServiceConfig::validate() const {
   common::require(pairs_per_step >= 1, c, "sac.batch_size", pairs_per_step, ">= 1");
   common::require(discriminator_every >= 1, c, "discriminator_every", discriminator_every, ">= 1");
   common::require(max_seconds >= 0.0, c, "max_seconds", max_seconds, ">= 0");
+  common::require(progress_seconds > 0.0, c, "progress_seconds", progress_seconds, "> 0");
 }
 
 DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
@@ -46,6 +47,7 @@ DiscriminatorServiceConfig load_discriminator_config(const std::string& path) {
   reader.read("buffer_capacity", config.buffer_capacity);
   reader.read("learning_starts", config.learning_starts);
   reader.read("discriminator_every", config.discriminator_every);
+  reader.read("progress_seconds", config.progress_seconds);
   {
     common::FieldReader sac = reader.child("sac");
     sac.read("batch_size", config.pairs_per_step);
@@ -121,6 +123,16 @@ void DiscriminatorService::run() {
   auto last_beta = start - std::chrono::hours(1);
   auto last_step = start;
   const auto min_step_interval = std::chrono::duration<double>(1.0 / sc.discriminator_steps_per_second);
+  auto last_progress = start;
+  std::int64_t last_progress_steps = 0;
+  // Steps the learner's updates call for that are not taken yet (the
+  // discriminator runs on idle CPU time in the shipped cluster: this says
+  // whether it keeps up).
+  auto backlog = [&] {
+    const auto due_steps = static_cast<std::int64_t>(budget.updates_seen() /
+                                                     static_cast<std::uint64_t>(config_.discriminator_every));
+    return std::max<std::int64_t>(0, due_steps - core.steps());
+  };
 
   spdlog::info("discriminator: tolerance {}, beta starts at {}, {}, domain {}",
                config_.solver.relative()
@@ -155,6 +167,15 @@ void DiscriminatorService::run() {
       beta_msg.stamp_ns(dds::now_ns());
       beta_writer.write(beta_msg);
       last_beta = now;
+    }
+    const double since_progress = std::chrono::duration<double>(now - last_progress).count();
+    if (since_progress >= config_.progress_seconds) {
+      spdlog::info("discriminator: {} steps ({:.0f}/s) for {} learner updates, {} behind, beta {:.4f}, energy {:.3e}, "
+                   "buffer {}",
+                   core.steps(), static_cast<double>(core.steps() - last_progress_steps) / since_progress,
+                   budget.updates_seen(), backlog(), core.beta(), core.last_energy(), buffer.size());
+      last_progress = now;
+      last_progress_steps = core.steps();
     }
     if (taken == 0 && !stepped) chunk_reader.wait_for_data(std::chrono::milliseconds(2));
   }

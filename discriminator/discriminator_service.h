@@ -30,12 +30,13 @@ struct DiscriminatorServiceConfig {
   std::uint64_t seed = 1;
   common::dds::ServiceConfig service;
   double max_seconds = 0.0;          ///< stop after this long (0: until stopped); tests
+  double progress_seconds = 10.0;    ///< a progress line this often (the trainer's key), > 0
 
   void validate() const;
 };
 
 /// Reads the discriminator's keys of a training config (scenario, seed,
-/// buffer_capacity, learning_starts, discriminator_every, algorithm,
+/// buffer_capacity, learning_starts, discriminator_every, progress_seconds, algorithm,
 /// sac.batch_size, mixup.initial_beta/adapt_beta, energy_model, beta_solver,
 /// service); unknown keys throw ConfigError naming them.
 DiscriminatorServiceConfig load_discriminator_config(const std::string& path);
