@@ -13,7 +13,8 @@
 # stage ended with 2-3 times one process's contact; at 3e-4 it oscillated, so
 # until section 27 the cluster ran the first stage's actor at 1e-4
 # (experiments/train_10_cluster_actor_1e-4.yaml), inside issue 12's target on
-# twelve of twenty-seven runs. This file: section 27's runs.
+# twelve of twenty-seven runs. This file: section 27's runs; side by side with one
+# process on fifteen seeds: section 28.
 base: deploy/configs/train_10.yaml
 output_dir: runs/train_10_cluster
 service:
