@@ -86,6 +86,12 @@ bool StepBudget::due(std::int64_t steps_taken) const {
   return steps_taken >= 0 && static_cast<std::uint64_t>(steps_taken) * every_ < updates_seen();
 }
 
+std::int64_t StepBudget::behind(std::int64_t steps_taken) const {
+  // Steps due: one per `every_` updates, the first at update 1 (as due()).
+  const auto due_steps = static_cast<std::int64_t>((updates_seen() + every_ - 1) / every_);
+  return std::max<std::int64_t>(0, due_steps - std::max<std::int64_t>(0, steps_taken));
+}
+
 DiscriminatorService::DiscriminatorService(const DiscriminatorServiceConfig& config) : config_(config) {
   config_.validate();
 }
@@ -123,16 +129,9 @@ void DiscriminatorService::run() {
   auto last_beta = start - std::chrono::hours(1);
   auto last_step = start;
   const auto min_step_interval = std::chrono::duration<double>(1.0 / sc.discriminator_steps_per_second);
+  const auto progress_period = std::chrono::duration<double>(config_.progress_seconds);
   auto last_progress = start;
   std::int64_t last_progress_steps = 0;
-  // Steps the learner's updates call for that are not taken yet (the
-  // discriminator runs on idle CPU time in the shipped cluster: this says
-  // whether it keeps up).
-  auto backlog = [&] {
-    const auto due_steps = static_cast<std::int64_t>(budget.updates_seen() /
-                                                     static_cast<std::uint64_t>(config_.discriminator_every));
-    return std::max<std::int64_t>(0, due_steps - core.steps());
-  };
 
   spdlog::info("discriminator: tolerance {}, beta starts at {}, {}, domain {}",
                config_.solver.relative()
@@ -168,12 +167,14 @@ void DiscriminatorService::run() {
       beta_writer.write(beta_msg);
       last_beta = now;
     }
-    const double since_progress = std::chrono::duration<double>(now - last_progress).count();
-    if (since_progress >= config_.progress_seconds) {
+    if (now - last_progress >= progress_period) {
+      // "behind": the steps the learner's updates call for and not taken yet (the
+      // discriminator runs on idle CPU time in the shipped cluster: does it keep up?).
+      const double since_progress = std::chrono::duration<double>(now - last_progress).count();
       spdlog::info("discriminator: {} steps ({:.0f}/s) for {} learner updates, {} behind, beta {:.4f}, energy {:.3e}, "
                    "buffer {}",
                    core.steps(), static_cast<double>(core.steps() - last_progress_steps) / since_progress,
-                   budget.updates_seen(), backlog(), core.beta(), core.last_energy(), buffer.size());
+                   budget.updates_seen(), budget.behind(core.steps()), core.beta(), core.last_energy(), buffer.size());
       last_progress = now;
       last_progress_steps = core.steps();
     }

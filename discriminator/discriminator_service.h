@@ -54,6 +54,8 @@ class StepBudget {
   void observe(std::uint64_t learner_updates);
   /// Another step is due after `steps_taken` steps.
   bool due(std::int64_t steps_taken) const;
+  /// Steps due but not taken after `steps_taken` steps (0 when up to date).
+  std::int64_t behind(std::int64_t steps_taken) const;
   /// Learner updates since the first count observed (0 before any).
   std::uint64_t updates_seen() const { return started_ ? newest_ - first_ : 0; }
 

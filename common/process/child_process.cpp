@@ -35,6 +35,20 @@ constexpr int kStageExec = 2;
 constexpr int kStageAffinity = 3;
 constexpr int kStageScheduler = 4;
 
+#ifdef __linux__
+// Fills `mask` with `cpus`; returns "" or why not (a CPU outside [0, CPU_SETSIZE)).
+std::string fill_cpu_mask(const std::vector<int>& cpus, cpu_set_t& mask) {
+  CPU_ZERO(&mask);
+  for (const int cpu : cpus) {
+    if (cpu < 0 || cpu >= CPU_SETSIZE) {
+      return "cpu " + std::to_string(cpu) + " out of [0, " + std::to_string(CPU_SETSIZE) + ")";
+    }
+    CPU_SET(static_cast<std::size_t>(cpu), &mask);
+  }
+  return {};
+}
+#endif
+
 std::runtime_error start_error(const ProcessSpec& spec, const std::string& what) {
   const std::string program = spec.argv.empty() ? std::string("(no program)") : spec.argv[0];
   return std::runtime_error("cannot start '" + spec.name + "' (" + program + "): " + what);
@@ -217,13 +231,7 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   const void* cpu_mask = nullptr;
 #ifdef __linux__
   cpu_set_t mask;
-  CPU_ZERO(&mask);
-  for (const int cpu : spec.cpus) {
-    if (cpu < 0 || cpu >= CPU_SETSIZE) {
-      throw start_error(spec, "cpu " + std::to_string(cpu) + " out of [0, " + std::to_string(CPU_SETSIZE) + ")");
-    }
-    CPU_SET(static_cast<std::size_t>(cpu), &mask);
-  }
+  if (const std::string bad = fill_cpu_mask(spec.cpus, mask); !bad.empty()) throw start_error(spec, bad);
   if (!spec.cpus.empty()) cpu_mask = &mask;
 #else
   if (!spec.cpus.empty()) throw start_error(spec, "cpus: CPU affinity is Linux only");
@@ -398,13 +406,7 @@ std::string pin_this_thread(const std::vector<int>& cpus) {
   if (cpus.empty()) return {};
 #ifdef __linux__
   cpu_set_t mask;
-  CPU_ZERO(&mask);
-  for (const int cpu : cpus) {
-    if (cpu < 0 || cpu >= CPU_SETSIZE) {
-      return "cpu " + std::to_string(cpu) + " out of [0, " + std::to_string(CPU_SETSIZE) + ")";
-    }
-    CPU_SET(static_cast<std::size_t>(cpu), &mask);
-  }
+  if (std::string bad = fill_cpu_mask(cpus, mask); !bad.empty()) return bad;
   if (::sched_setaffinity(0, sizeof mask, &mask) != 0) return std::strerror(errno);
   return {};
 #else
