@@ -17,6 +17,9 @@
 ///       scenario: deploy/configs/experiments/scenario_10_stage2.yaml
 ///       warmup_env_steps: 0
 ///
+/// An overlay on a staged file (`base:`) patches its stages by name
+/// (`stages: {stage2: {env_steps: 300000}}`: the other stages and keys stay)
+/// or, with a list, replaces them all (common::merge_yaml).
 /// Each stage is an overlay (common::merge_yaml, the rule of `base:`) on the
 /// config without its `stages` key, read as strictly as any trainer config
 /// (an unknown key is an error naming the stage and the key). Stage k writes

@@ -27,13 +27,57 @@ YAML::Node parse_yaml_file(const std::string& path) {
 
 }  // namespace
 
-void merge_yaml(YAML::Node target, const YAML::Node& overlay) {
+namespace {
+
+std::string join_key(const std::string& context, const std::string& key) {
+  if (context.empty()) return key;
+  return context.back() == ':' ? context + key : context + "." + key;
+}
+
+// A non-empty list whose entries are all mappings with a scalar `name`
+// (mact_train's `stages:`): what a mapping in an overlay patches by name.
+bool is_named_list(const YAML::Node& list) {
+  if (!list.IsSequence() || list.size() == 0) return false;
+  for (const YAML::Node& item : list) {
+    if (!item.IsMap() || !item["name"] || !item["name"].IsScalar()) return false;
+  }
+  return true;
+}
+
+void patch_named_list(YAML::Node list, const YAML::Node& patches, const std::string& where) {
+  for (const auto& entry : patches) {
+    const std::string name = entry.first.as<std::string>();
+    const std::string at = join_key(where, name);
+    std::size_t match = list.size();
+    std::string names;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string item_name = list[i]["name"].as<std::string>();
+      names += (names.empty() ? "" : ", ") + item_name;
+      if (item_name == name && match == list.size()) match = i;
+    }
+    if (match == list.size()) {
+      throw ConfigError(at + ": no entry named '" + name + "' to patch (the base's " + where +
+                        " are: " + names + "); a list replaces the whole list");
+    }
+    if (!entry.second.IsMap()) {
+      throw ConfigError(at + ": must be a mapping of the keys it changes in '" + name + "'");
+    }
+    if (entry.second["name"]) throw ConfigError(at + ".name: a patch cannot rename its entry");
+    merge_yaml(list[match], entry.second, at);
+  }
+}
+
+}  // namespace
+
+void merge_yaml(YAML::Node target, const YAML::Node& overlay, const std::string& context) {
   for (const auto& entry : overlay) {
     const std::string key = entry.first.as<std::string>();
     const YAML::Node& value = entry.second;
     const YAML::Node& existing = static_cast<const YAML::Node&>(target)[key];
     if (value.IsMap() && existing && existing.IsMap()) {
-      merge_yaml(target[key], value);
+      merge_yaml(target[key], value, join_key(context, key));
+    } else if (value.IsMap() && existing && is_named_list(existing)) {
+      patch_named_list(target[key], value, join_key(context, key));
     } else {
       target[key] = YAML::Clone(value);
     }
@@ -59,7 +103,7 @@ YAML::Node load_with_base(const std::string& path, std::vector<std::string>& cha
   YAML::Node merged = YAML::Clone(load_with_base(base_path, chain));
   if (!merged.IsMap()) throw ConfigError(path + ".base = '" + base_path + "': not a mapping of key: value");
   node.remove("base");
-  merge_yaml(merged, node);
+  merge_yaml(merged, node, path + ":");
   return merged;
 }
 

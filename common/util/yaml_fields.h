@@ -17,18 +17,31 @@ namespace mact::common {
 ///
 /// Overlays: a file whose top-level mapping has `base: other.yaml` (a path
 /// relative to the working directory, as every path in MACT's configs) is
-/// that file with this one's keys laid over it: mappings merge key by key,
-/// any other value (a number, a list, a string) replaces the base's. Bases
-/// may have bases (a loop is an error). The result is read as strictly as
-/// any config: an unknown key in an overlay is an error naming it.
+/// that file with this one's keys laid over it by merge_yaml: mappings merge
+/// key by key, a mapping over a list of named entries (`stages:`) patches
+/// the entries it names, any other value (a number, a list, a string)
+/// replaces the base's. Bases may have bases (a loop is an error). The result
+/// is read as strictly as any config: an unknown key in an overlay is an
+/// error naming it.
 YAML::Node load_yaml_file(const std::string& path);
 
 /// Lays `overlay` (a mapping) over `target` (a mapping, modified in place):
-/// a key whose value is a mapping in both merges key by key (recursively);
-/// any other value (a number, a string, a list, null) replaces the target's,
-/// and keys only in `overlay` are added (deep copies). The one merge rule of
-/// MACT's configs: `base:` overlays and mact_train's `stages:` both use it.
-void merge_yaml(YAML::Node target, const YAML::Node& overlay);
+/// - a key whose value is a mapping in both merges key by key (recursively);
+/// - a mapping laid over a list whose entries are all mappings with a `name`
+///   (mact_train's `stages:`) patches the entries by name: each key of the
+///   mapping names an entry and its value is merged into that entry as above,
+///   the other entries and the order stay (a name the list does not hold, a
+///   patch that is not a mapping or that sets `name` throws ConfigError);
+///     stages:            # in an overlay on a file with stages stage1, stage2
+///       stage2:
+///         beta_solver: {beta_min: 0.4}
+/// - any other value (a number, a string, a list, null) replaces the
+///   target's: a list in the overlay replaces the whole list;
+/// - keys only in `overlay` are added (deep copies).
+/// `context` (e.g. "file.yaml:") starts the key path that errors name. The
+/// one merge rule of MACT's configs: `base:` overlays and mact_train's
+/// `stages:` both use it.
+void merge_yaml(YAML::Node target, const YAML::Node& overlay, const std::string& context = "");
 
 /// Reads the fields of one YAML mapping. Missing keys keep the struct's
 /// default; finish() throws on keys that were never read (typos, unknown keys).

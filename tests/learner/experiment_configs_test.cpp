@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -214,6 +215,16 @@ void restated_keys(const YAML::Node& overlay, const YAML::Node& base, const std:
     const std::string at = where.empty() ? key : where + "." + key;
     if (entry.second.IsMap() && old.IsMap()) {
       restated_keys(entry.second, old, at, restated);
+    } else if (entry.second.IsMap() && old.IsSequence()) {
+      // A patch of named entries (`stages:`): each patch against its entry.
+      for (const auto& patch : entry.second) {
+        const std::string name = patch.first.as<std::string>();
+        for (const YAML::Node& item : old) {
+          if (item.IsMap() && item["name"] && item["name"].as<std::string>() == name) {
+            restated_keys(patch.second, item, at + "." + name, restated);
+          }
+        }
+      }
     } else if (same_value(entry.second, old)) {
       restated.push_back(at);
     }
@@ -228,10 +239,24 @@ std::vector<std::string> overlay_problems(const std::string& path) {
     return {path + ": no `base:` (a full copy); make it an overlay on the file it changes"};
   }
   const std::string base = raw["base"].as<std::string>();
+  const YAML::Node base_node = common::load_yaml_file(base);
   std::vector<std::string> restated;
-  restated_keys(raw, common::load_yaml_file(base), "", restated);
+  restated_keys(raw, base_node, "", restated);
   std::vector<std::string> problems;
   for (const std::string& key : restated) problems.push_back(path + ": " + key + " restates " + base + "'s value");
+  // A stage list with the base's stage names, in its order, restates those
+  // stages: a patch by name (`stages: {stage2: {...}}`) holds only the change.
+  if (raw["stages"] && raw["stages"].IsSequence() && base_node["stages"] && base_node["stages"].IsSequence()) {
+    const auto names = [](const YAML::Node& list) {
+      std::vector<std::string> out;
+      for (const YAML::Node& item : list) out.push_back(item.IsMap() && item["name"] ? item["name"].as<std::string>() : "");
+      return out;
+    };
+    if (names(raw["stages"]) == names(base_node["stages"])) {
+      problems.push_back(path + ": stages restates " + base +
+                         "'s stage list; patch the stages by name (stages: {<name>: {<changed keys>}})");
+    }
+  }
   return problems;
 }
 
@@ -331,6 +356,34 @@ TEST_F(BrokenConfigs, AFullCopyIsNoOverlay) {
   const std::string overlay = write("overlay.yaml", "base: deploy/configs/reference_10.yaml\nenv_steps: 123\n"
                                                     "output_dir: " + dir_.file("overlay") + "\nsac:\n  tau: 0.01\n");
   EXPECT_TRUE(overlay_problems(overlay).empty()) << ::testing::PrintToString(overlay_problems(overlay));
+}
+
+// A staged overlay that restates its base's stage list (the pre-patch way)
+// is found, and so is a stage patch that restates a stage's value.
+TEST_F(BrokenConfigs, ARestatedStageListAndARestatingPatchAreFound) {
+  const std::string base = "base: deploy/configs/train_10.yaml\noutput_dir: " + dir_.file("staged") + "\n";
+  std::string list = base + "stages:\n";
+  const YAML::Node stages = common::load_yaml_file("deploy/configs/train_10.yaml")["stages"];
+  ASSERT_GE(stages.size(), 2u);
+  for (const YAML::Node& stage : stages) list += "  - {name: " + stage["name"].as<std::string>() + ", env_steps: 10}\n";
+  const std::vector<std::string> listed = overlay_problems(write("list.yaml", list));
+  ASSERT_EQ(listed.size(), 1u) << ::testing::PrintToString(listed);
+  EXPECT_NE(listed[0].find("stages restates"), std::string::npos) << listed[0];
+
+  const std::string second = stages[1]["name"].as<std::string>();
+  const double tolerance = stages[1]["beta_solver"]["tolerance"].as<double>();
+  std::ostringstream patch;
+  patch << base << "stages:\n  " << second << ":\n    env_steps: 10\n    beta_solver: {tolerance: " << tolerance
+        << "}\n";
+  const std::string patch_path = write("patch.yaml", patch.str());
+  ASSERT_NO_THROW(load_config(patch_path));
+  const std::vector<std::string> restated = overlay_problems(patch_path);
+  ASSERT_EQ(restated.size(), 1u) << ::testing::PrintToString(restated);
+  EXPECT_NE(restated[0].find("stages." + second + ".beta_solver.tolerance restates"), std::string::npos)
+      << restated[0];
+  // The patch of what it changes passes.
+  const std::string good = write("good.yaml", base + "stages:\n  " + second + ": {env_steps: 10}\n");
+  EXPECT_TRUE(overlay_problems(good).empty()) << ::testing::PrintToString(overlay_problems(good));
 }
 
 TEST_F(BrokenConfigs, ASharedFolderAndAStartInRunsAreFound) {

@@ -9,21 +9,16 @@
 # the paper's scenario (experiments/scenario_10_radius.yaml).
 base: deploy/configs/train_10.yaml
 output_dir: runs/experiments/recipe_10_random_radius
-stages:                       # a list replaces the base's: both stages restated
-  - name: stage1
+stages:                       # patched by name (each key of a stage it changes)
+  stage1:
     scenario: deploy/configs/experiments/scenario_10_random_radius.yaml
     env_steps: 600000
-    mixup:
-      max_slot_jump: 0.25
-    beta_solver:
-      tolerance: 2.0e-5
-      learning_rate: 50.0
-  - name: stage2
+  stage2:
     scenario: deploy/configs/experiments/scenario_10_random_radius_collision_0.6.yaml
+    train_arrival_mode: continue  # section 14c's milder stage: continue mode (train_10.yaml's stage 2: stop)
     env_steps: 300000
-    warmup_env_steps: 0
-    mixup:
-      max_slot_jump: 0.25
     beta_solver:
-      tolerance: 2.0e-5
+      tolerance: 2.0e-5           # stage 1's M and step (train_10.yaml's stage 2: 3e-6, 300)
       learning_rate: 50.0
+    sac:
+      actor_learning_rate: 3.0e-4 # stage 1's rate, as section 15's runs had (train_10.yaml's stage 2 since RESULTS 21: 5e-5)

@@ -9,21 +9,8 @@
 # experiments/scenario_10_radius_perception_0.6.yaml (the same arenas, this observation).
 base: deploy/configs/experiments/recipe_10_random_radius.yaml
 output_dir: runs/experiments/recipe_10_random_radius_perception_0.6
-stages:                       # a list replaces the base's: both stages restated, their scenarios changed
-  - name: stage1
+stages:                       # patched by name: their scenarios changed
+  stage1:
     scenario: deploy/configs/experiments/scenario_10_random_radius_perception_0.6.yaml
-    env_steps: 600000
-    mixup:
-      max_slot_jump: 0.25
-    beta_solver:
-      tolerance: 2.0e-5
-      learning_rate: 50.0
-  - name: stage2
+  stage2:
     scenario: deploy/configs/experiments/scenario_10_random_radius_collision_0.6_perception_0.6.yaml
-    env_steps: 300000
-    warmup_env_steps: 0
-    mixup:
-      max_slot_jump: 0.25
-    beta_solver:
-      tolerance: 2.0e-5
-      learning_rate: 50.0

@@ -3,24 +3,16 @@
 # absolute M (2e-5, then 3e-6):
 #   build/learner/mact_train -c deploy/configs/experiments/train_10_relative_tolerance_0.3.yaml -s 1 \
 #     -o runs/experiments/train_10_relative_tolerance_0.3_s1
-# A list replaces the base's: both stages restated, each with rho.
+# The stages are patched by name, each with rho (their absolute tolerance and
+# learning_rate stay in the effective config, unused while rho is set).
+# Its second stage's actor learns at train_10.yaml's 5e-5 (since RESULTS 21; section 14b's
+# runs had 3e-4, the default then).
 base: deploy/configs/train_10.yaml
 output_dir: runs/experiments/train_10_relative_tolerance_0.3
 stages:
-  - name: stage1
-    env_steps: 300000
-    mixup:
-      max_slot_jump: 0.25
+  stage1:
     beta_solver:
       relative_tolerance: 0.3     # EXPERIMENT: M = rho x E[energy] of uniform mixes
-  - name: stage2
-    scenario: deploy/configs/experiments/scenario_10_stage2.yaml
-    train_arrival_mode: stop
-    env_steps: 150000
-    warmup_env_steps: 0
-    mixup:
-      max_slot_jump: 0.25
+  stage2:
     beta_solver:
       relative_tolerance: 0.3     # EXPERIMENT
-    sac:
-      actor_learning_rate: 5.0e-5  # as train_10.yaml's second stage (since RESULTS 21; section 14b's runs had 3e-4, the default then)

@@ -6,25 +6,16 @@
 # a finished 10-agent stage-1 folder can stand in for it:
 #   build/learner/mact_train -c deploy/configs/experiments/train_5_relative_tolerance_0.3.yaml -s 1 \
 #     -o runs/experiments/train_5_relative_tolerance_0.3_s1
-# A list replaces the base's: both stages restated, each with rho.
+# The stages are patched by name, each with rho (their absolute tolerance and
+# learning_rate stay in the effective config, unused while rho is set).
+# Its second stage's actor learns at train_5.yaml's 5e-5 (since RESULTS 21; section 14b/15b's
+# runs had 3e-4, the default then).
 base: deploy/configs/train_5.yaml
 output_dir: runs/experiments/train_5_relative_tolerance_0.3
 stages:
-  - name: stage1
-    scenario: deploy/configs/scenario_10.yaml
-    env_steps: 300000
-    mixup:
-      max_slot_jump: 0.25
+  stage1:
     beta_solver:
       relative_tolerance: 0.3     # EXPERIMENT: M = rho x E[energy] of uniform mixes
-  - name: stage2
-    scenario: deploy/configs/experiments/scenario_5_stage2.yaml
-    train_arrival_mode: stop
-    env_steps: 150000
-    warmup_env_steps: 0
-    mixup:
-      max_slot_jump: 0.25
+  stage2:
     beta_solver:
       relative_tolerance: 0.3     # EXPERIMENT
-    sac:
-      actor_learning_rate: 5.0e-5  # as train_5.yaml's second stage (since RESULTS 21; section 14b/15b's runs had 3e-4, the default then)

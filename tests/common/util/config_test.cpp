@@ -120,6 +120,54 @@ TEST_F(OverlayTest, LoopsAndBadBasesAreErrors) {
   EXPECT_THROW(load_yaml_file(write("e.yaml", "base: " + write("list.yaml", "[1, 2]\n") + "\n")), ConfigError);
 }
 
+// A mapping laid over a list of named entries (mact_train's `stages:`)
+// patches the entries it names; everything else of the list stays.
+TEST_F(OverlayTest, AMappingOverNamedEntriesPatchesThemByName) {
+  const std::string base = write("staged.yaml",
+                                 "seed: 1\nstages:\n"
+                                 "  - {name: stage1, env_steps: 300000, beta_solver: {tolerance: 2.0e-5}}\n"
+                                 "  - {name: stage2, env_steps: 150000, beta_solver: {tolerance: 3.0e-6, "
+                                 "learning_rate: 300.0}}\n");
+  const std::string top =
+      write("patch.yaml", "base: " + base + "\nstages:\n  stage2:\n    beta_solver: {beta_min: 0.4}\n");
+  const YAML::Node node = load_yaml_file(top);
+  const YAML::Node stages = node["stages"];
+  ASSERT_TRUE(stages.IsSequence());
+  ASSERT_EQ(stages.size(), 2u) << "a patch keeps every entry";
+  EXPECT_EQ(stages[0]["name"].as<std::string>(), "stage1") << "and their order";
+  EXPECT_EQ(stages[0]["env_steps"].as<int>(), 300000);
+  EXPECT_FALSE(stages[0]["beta_solver"]["beta_min"]) << "an entry not named is untouched";
+  EXPECT_EQ(stages[1]["name"].as<std::string>(), "stage2");
+  EXPECT_EQ(stages[1]["env_steps"].as<int>(), 150000);
+  EXPECT_FLOAT_EQ(stages[1]["beta_solver"]["beta_min"].as<float>(), 0.4f) << "the patch's key is added";
+  EXPECT_FLOAT_EQ(stages[1]["beta_solver"]["tolerance"].as<float>(), 3.0e-6f) << "the entry's own keys stay";
+  EXPECT_FLOAT_EQ(stages[1]["beta_solver"]["learning_rate"].as<float>(), 300.0f);
+  // A list still replaces the whole list.
+  const YAML::Node replaced =
+      load_yaml_file(write("list.yaml", "base: " + base + "\nstages:\n  - {name: only, env_steps: 10}\n"));
+  ASSERT_EQ(replaced["stages"].size(), 1u);
+  EXPECT_EQ(replaced["stages"][0]["name"].as<std::string>(), "only");
+  // A name the base does not hold, a patch that is no mapping and a rename are
+  // errors naming the file and the entry.
+  const auto message = [&](const std::string& name, const std::string& text) {
+    try {
+      load_yaml_file(write(name, "base: " + base + "\n" + text));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string unknown = message("unknown.yaml", "stages:\n  stage3: {env_steps: 1}\n");
+  EXPECT_NE(unknown.find("unknown.yaml:stages.stage3"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("stage1, stage2"), std::string::npos) << unknown;
+  const std::string scalar = message("scalar.yaml", "stages:\n  stage2: 5\n");
+  EXPECT_NE(scalar.find("scalar.yaml:stages.stage2: must be a mapping"), std::string::npos) << scalar;
+  const std::string rename = message("rename.yaml", "stages:\n  stage2: {name: other}\n");
+  EXPECT_NE(rename.find("rename.yaml:stages.stage2.name"), std::string::npos) << rename;
+  // The base file itself is untouched by the patch.
+  EXPECT_FALSE(load_yaml_file(base)["stages"][1]["beta_solver"]["beta_min"]);
+}
+
 // An empty file is a mistake (it would run every default silently), also as a
 // base; `{}` means "all defaults" on purpose.
 TEST_F(OverlayTest, AnEmptyFileIsAnErrorNamingIt) {
