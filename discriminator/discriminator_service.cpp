@@ -82,12 +82,10 @@ void StepBudget::observe(std::uint64_t learner_updates) {
   newest_ = std::max(newest_, learner_updates);
 }
 
-bool StepBudget::due(std::int64_t steps_taken) const {
-  return steps_taken >= 0 && static_cast<std::uint64_t>(steps_taken) * every_ < updates_seen();
-}
+bool StepBudget::due(std::int64_t steps_taken) const { return steps_taken >= 0 && behind(steps_taken) > 0; }
 
 std::int64_t StepBudget::behind(std::int64_t steps_taken) const {
-  // Steps due: one per `every_` updates, the first at update 1 (as due()).
+  // Steps due: one per `every_` updates, the first at update 1.
   const auto due_steps = static_cast<std::int64_t>((updates_seen() + every_ - 1) / every_);
   return std::max<std::int64_t>(0, due_steps - std::max<std::int64_t>(0, steps_taken));
 }

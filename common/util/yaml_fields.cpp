@@ -48,14 +48,11 @@ void patch_named_list(YAML::Node list, const YAML::Node& patches, const std::str
   for (const auto& entry : patches) {
     const std::string name = entry.first.as<std::string>();
     const std::string at = join_key(where, name);
-    std::size_t match = list.size();
-    std::string names;
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      const std::string item_name = list[i]["name"].as<std::string>();
-      names += (names.empty() ? "" : ", ") + item_name;
-      if (item_name == name && match == list.size()) match = i;
-    }
+    std::size_t match = 0;
+    while (match < list.size() && list[match]["name"].as<std::string>() != name) ++match;
     if (match == list.size()) {
+      std::string names;
+      for (const YAML::Node& item : list) names += (names.empty() ? "" : ", ") + item["name"].as<std::string>();
       throw ConfigError(at + ": no entry named '" + name + "' to patch (the base's " + where +
                         " are: " + names + "); a list replaces the whole list");
     }
