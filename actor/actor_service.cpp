@@ -10,6 +10,7 @@
 #include <optional>
 #include <thread>
 
+#include "actor/step_pacer.h"
 #include "common/dds/endpoint.h"
 #include "common/dds/messages.h"
 #include "common/dds/participant.h"
@@ -88,11 +89,16 @@ void ActorService::run() {
   dds::Reader<mact::msg::LearnerStatsPubSubType> learner_stats_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kLearnerStatsTopic), dds::kStatsQos.reader);
 
-  spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}",
+  spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}{}",
                rollout_config.actor_id, rollout_config.incarnation, rollout.num_arenas(), rollout.agents_per_arena(),
-               rollout_config.chunk_length, sc.domain);
+               rollout_config.chunk_length, sc.domain,
+               sc.env_steps_per_policy > 0.0
+                   ? fmt::format(", {} env steps per policy version", sc.env_steps_per_policy)
+                   : "");
 
   std::optional<common::GaussianPolicy> policy;
+  StepPacer pacer(sc.env_steps_per_policy, rollout.num_arenas(),
+                  std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(sc.pace_stall)));
   std::vector<double> swap_latency_ms;
   std::uint64_t newest_seen = 0;
   mact::msg::Policy policy_msg;
@@ -128,6 +134,7 @@ void ActorService::run() {
     }
     policy = std::move(*received);
     counters_.policy_version = policy_msg.version();
+    pacer.on_policy(Clock::now());
     // Publish-to-applied latency (both stamps from this host's system clock
     // when the learner runs here).
     swap_latency_ms.push_back(static_cast<double>(dds::now_ns() - policy_msg.stamp_ns()) * 1e-6);
@@ -198,9 +205,10 @@ void ActorService::run() {
     stats_msg.stamp_ns(dds::now_ns());
     stats_writer.write(stats_msg);
     if (std::chrono::duration<double>(now - last_log).count() >= 10.0) {
-      spdlog::info("actor {}: {} env steps ({:.0f}/s), {} chunks, policy {}, waited {:.1f} s for the learner",
+      spdlog::info("actor {}: {} env steps ({:.0f}/s), {} chunks, policy {}, waited {:.1f} s for the learner{}",
                    rollout_config.actor_id, counters_.env_steps, stats_msg.env_steps_per_second(),
-                   counters_.chunks_published, counters_.policy_version, counters_.throttled_seconds);
+                   counters_.chunks_published, counters_.policy_version, counters_.throttled_seconds,
+                   pacer.enabled() ? fmt::format(" ({:.1f} s of it paced)", counters_.paced_seconds) : "");
       last_log = now;
     }
     last_stats = now;
@@ -255,13 +263,19 @@ void ActorService::run() {
     // While the learner asks for a pause, step no further either (what would
     // be stepped now would reach it only later, with a larger policy lag);
     // the benchmark's synthetic chunks only stop at kMaxPendingChunks.
-    if (pending_chunks() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing())) {
+    // Past its warm-up a paced actor also waits for the learner's next
+    // policy version once it has taken the steps the last one bought.
+    const bool paced = !config_.synthetic && counters_.env_steps >= config_.warmup_env_steps &&
+                       !pacer.may_step(Clock::now());
+    if (pending_chunks() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing()) || paced) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
       // Wait 1 ms (a slot frees as soon as the learner takes a chunk), but
-      // wake at once for a new policy (hot swap latency).
+      // wake at once for a new policy (hot swap latency, and the pace).
       const auto t0 = Clock::now();
       if (policy_reader.wait_for_data(std::chrono::milliseconds(1))) take_policy();
-      counters_.throttled_seconds += std::chrono::duration<double>(Clock::now() - t0).count();
+      const double waited = std::chrono::duration<double>(Clock::now() - t0).count();
+      counters_.throttled_seconds += waited;
+      if (paced) counters_.paced_seconds += waited;
       stats_if_due();
       continue;
     }
@@ -286,6 +300,7 @@ void ActorService::run() {
     } else {
       rollout.act_sample(*policy, rng);
       rollout.step(counters_.policy_version);
+      pacer.stepped();
     }
     counters_.env_steps = rollout.env_steps();
     enqueue(rollout.ready_chunks());
@@ -330,9 +345,12 @@ void ActorService::run() {
   if (!pending.empty()) spdlog::warn("actor {}: {} chunks not handed to a learner at exit", rollout_config.actor_id, pending_chunks());
   chunk_writer.wait_for_acknowledgments(std::chrono::seconds(2));
   episode_writer.plain().wait_for_acknowledgments(std::chrono::seconds(1));
-  spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}",
+  spdlog::info("actor {}: stopped after {} env steps, {} chunks ({} transitions), {} episodes, policy {}; "
+               "waited {:.1f} s for the learner{}",
                rollout_config.actor_id, counters_.env_steps, counters_.chunks_published,
-               counters_.transitions_published, counters_.episodes, counters_.policy_version);
+               counters_.transitions_published, counters_.episodes, counters_.policy_version,
+               counters_.throttled_seconds,
+               pacer.enabled() ? fmt::format(" ({:.1f} s of it paced)", counters_.paced_seconds) : "");
   if (swap_latency_ms.size() > 1) {
     // The first policy may have waited in the learner's history (transient local): not a swap.
     const std::vector<double> swaps(swap_latency_ms.begin() + 1, swap_latency_ms.end());

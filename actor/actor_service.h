@@ -58,7 +58,8 @@ struct ActorCounters {
   std::uint64_t policies_applied = 0;
   std::uint64_t policies_refused = 0;
   std::uint64_t policy_version = 0;
-  double throttled_seconds = 0.0;
+  double throttled_seconds = 0.0;  ///< waited for the learner: its pause, a full queue, or the pace
+  double paced_seconds = 0.0;      ///< of which waiting for a policy version (service.env_steps_per_policy)
 };
 
 class ActorService {

@@ -328,6 +328,11 @@ void LearnerService::run() {
   // chunks of one step), until `max` chunks are taken; decoded, undecodable
   // chunks counted and dropped. Returns how many chunks it took.
   std::size_t staging_peak = 0;  // most chunks staging held at once
+  struct {
+    double sum = 0.0;
+    std::uint64_t count = 0;
+    double mean() const { return count == 0 ? 0.0 : sum / static_cast<double>(count); }
+  } staging_at_ingest;  // chunks staging held when one went into the buffer (itself included)
   auto take_chunks = [&](std::size_t max) {
     std::size_t taken = 0;
     while (taken < max && staging.size() < kStagingMax && chunk_reader.take(batch_msg)) {
@@ -343,6 +348,8 @@ void LearnerService::run() {
   // Staging's first chunk into the buffer (or its drop counters).
   auto ingest_front = [&] {
     const common::TransitionChunk& chunk = staging.front();
+    staging_at_ingest.sum += static_cast<double>(staging.size());
+    ++staging_at_ingest.count;
     ++counters_.chunks_received;
     const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
     if (core.ingest(chunk) == IngestStatus::kAccepted) {
@@ -483,12 +490,14 @@ void LearnerService::run() {
   spdlog::info("learner: done: {} env steps, {} updates, {} chunks accepted of {} ({} undecodable, {} refused by "
                "the buffer, {} stale, {} bad version), {} gaps, policy version {}, {:.0f} s; wrote {}/curve.csv, "
                "policy.bin, checkpoint.bin, learner_checkpoint.bin; {} betas applied, {} new actor incarnations; "
-               "policy lag {:.1f} versions (mean); staging peak {} chunks (high-water mark {})",
+               "policy lag {:.1f} versions (mean, {:.0f} updates); staging peak {} chunks (high-water mark {}), "
+               "{:.0f} on the mean at an ingest",
                state.env_steps, core.updates(), counters_.chunks_accepted,
                counters_.chunks_received + counters_.chunks_undecodable, counters_.chunks_undecodable,
                b.dropped_total(), core.counters().dropped_stale, core.counters().dropped_bad_version, b.gaps,
                core.policy_version(), run.seconds(), config_.output_dir, counters_.betas_applied,
-               b.new_incarnations, core.mean_policy_lag(), staging_peak, sc.staging_high_water);
+               b.new_incarnations, core.mean_policy_lag(), core.mean_policy_lag() * sc.policy_every, staging_peak,
+               sc.staging_high_water, staging_at_ingest.mean());
 }
 
 }  // namespace mact::learner

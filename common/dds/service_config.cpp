@@ -14,6 +14,8 @@ void ServiceConfig::validate() const {
   require(rate_error_buffer >= 1.0, c, "rate_error_buffer", rate_error_buffer, ">= 1");
   require(staging_high_water >= 1 && staging_high_water <= 100000, c, "staging_high_water", staging_high_water,
           "in [1, 100000]");
+  require_non_negative(c, "env_steps_per_policy", env_steps_per_policy);
+  require_positive(c, "pace_stall", pace_stall);
   require_positive(c, "stats_period", stats_period);
   require_positive(c, "beta_period", beta_period);
   require_positive(c, "discriminator_steps_per_second", discriminator_steps_per_second);
@@ -44,6 +46,8 @@ ServiceConfig read_service_config(FieldReader& parent) {
   r.read("max_policy_lag", config.max_policy_lag);
   r.read("rate_error_buffer", config.rate_error_buffer);
   r.read("staging_high_water", config.staging_high_water);
+  r.read("env_steps_per_policy", config.env_steps_per_policy);
+  r.read("pace_stall", config.pace_stall);
   r.read("stats_period", config.stats_period);
   r.read("beta_period", config.beta_period);
   r.read("discriminator_steps_per_second", config.discriminator_steps_per_second);

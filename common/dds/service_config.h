@@ -29,8 +29,19 @@ struct ServiceConfig {
   /// learner: chunks taken from DDS but not yet in the buffer (held back by
   /// the rate limiter) above which it asks the actors to pause, >= 1; they go
   /// on below half of it. With the rest in flight it bounds the policy lag
-  /// (a chunk of 50 steps of 10-agent arenas is 5 env steps).
+  /// (a chunk of 50 steps of 10-agent arenas is 5 env steps) where a chunk
+  /// is many steps; at one step the actors overshoot it by ~200 chunks
+  /// between two of the learner's looks (env_steps_per_policy below).
   int staging_high_water = 256;
+  /// actor: env steps (steps of one arena) it may take per policy version it
+  /// applies, once past its warm-up (actor/step_pacer.h); 0: no limit. With
+  /// policy_every K, A actors and one update per env step, K / A keeps pace
+  /// with the learner. >= 0.
+  double env_steps_per_policy = 0.0;
+  /// actor: seconds without a new policy version after which a paced actor
+  /// steps on, unpaced until the next one (the learner publishes none while
+  /// it waits for data), > 0.
+  double pace_stall = 0.05;
   double stats_period = 1.0;           ///< seconds between stats samples, > 0
   double beta_period = 1.0;            ///< discriminator: seconds between mact/beta samples, > 0
   /// discriminator: energy-model steps per second of wall time at most (> 0);

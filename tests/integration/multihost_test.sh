@@ -59,7 +59,7 @@ for k in 1 2; do
   published=$((published + c))
   # Every actor starts on the learner's first policy (it waits for it), so
   # version >= 1 has crossed the link; a fast actor may finish before the next.
-  v=$(sed -n 's/.*stopped after.*policy \([0-9]*\)$/\1/p' "$work/actor_$k.log")
+  v=$(sed -n 's/.*stopped after.*episodes, policy \([0-9]*\).*/\1/p' "$work/actor_$k.log")
   [ "${v:-0}" -ge 1 ] || fail "actor $k got no policy across the link"
   [ "${v:-0}" -gt "$newest" ] && newest=$v
 done

@@ -426,7 +426,7 @@ TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
   ChildProcess& l = child("learner");
   ASSERT_TRUE(wait_until([&] { return !l.running(); }, seconds(120))) << log("learner");
   EXPECT_EQ(process::exit_code(*l.exit_status()), 0) << log("learner");
-  const auto done = wait_for_log("learner", R"(policy lag ([0-9.]+) versions \(mean\); staging peak (\d+) chunks)",
+  const auto done = wait_for_log("learner", R"(policy lag ([0-9.]+) versions \(mean, \d+ updates\); staging peak (\d+) chunks)",
                                  seconds(5));
   ASSERT_TRUE(done);
   const double lag = std::stod((*done)[1].str());
@@ -502,6 +502,58 @@ TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
   stats_writer.reset();  // the learner's stats writer goes, its policy and transitions stay
   EXPECT_TRUE(wait_until([&] { return take() > 0; }, seconds(10)))
       << "a learner gone pauses no one; actor log:\n" << log("actor_1");
+}
+
+// A paced actor (service.env_steps_per_policy) takes the env steps each new
+// policy version buys and waits for the next; after pace_stall seconds
+// without one it steps on. Here the test plays the learner: 4 env steps per
+// version with 2 arenas of 10 robots are 2 steps, 40 one-step chunks.
+TEST_F(ServiceTest, APacedActorStepsWhatEachPolicyVersionBuys) {
+  constexpr std::uint32_t kDomain = 68;
+  dds::Participant participant(kDomain);
+  dds::Reader<mact::msg::TransitionBatchPubSubType> transitions(
+      participant, dds::topic_name(dds::kTransitionsTopic), dds::kTransitionsQos.reader);
+  dds::Writer<mact::msg::PolicyPubSubType> policy_writer(participant, dds::topic_name(dds::kPolicyTopic),
+                                                        dds::kPolicyQos.writer);
+  const common::Arena arena(common::load_scenario_config("deploy/configs/scenario_10.yaml"));
+  common::Rng rng(1);
+  const common::GaussianPolicy policy(arena.obs_dim(), common::Arena::kActionDim, {64, 64},
+                                      arena.obs_spec().hash(), rng);
+  mact::msg::Policy policy_msg;
+  auto publish = [&](std::uint64_t version) {
+    dds::to_msg(policy, version, 0, policy_msg);
+    ASSERT_TRUE(policy_writer.write(policy_msg));
+  };
+  const std::string config = dir_.file("paced.yaml");
+  std::ofstream(config) << "base: " << kConfig << "\nwarmup_env_steps: 0\nnum_arenas: 2\n"
+                        << "service: {chunk_length: 1, env_steps_per_policy: 4, pace_stall: 3}\n";
+  publish(1);
+  start("actor_1", {kBin + "/actor/mact_actor", "-c", config, "--domain", std::to_string(kDomain), "--actor-id", "1"});
+  std::uint64_t received = 0;
+  auto take = [&] {
+    mact::msg::TransitionBatch batch;
+    while (transitions.take(batch)) received += batch.chunks().size();
+  };
+  ASSERT_TRUE(wait_until([&] {
+    take();
+    return received > 0;
+  }, seconds(60))) << log("actor_1");
+  wait_until([&] {
+    take();
+    return false;
+  }, milliseconds(1000));
+  EXPECT_EQ(received, 40u) << "version 1 buys 2 steps of 20 robots; actor log:\n" << log("actor_1");
+  publish(2);
+  wait_until([&] {
+    take();
+    return false;
+  }, milliseconds(1000));
+  EXPECT_EQ(received, 80u) << "version 2 buys 2 more; actor log:\n" << log("actor_1");
+  // No version for pace_stall (3 s) since version 2: the actor steps on.
+  EXPECT_TRUE(wait_until([&] {
+    take();
+    return received > 400;
+  }, seconds(10))) << received << " chunks; actor log:\n" << log("actor_1");
 }
 
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)

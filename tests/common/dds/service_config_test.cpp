@@ -48,5 +48,17 @@ TEST(ServiceConfigTest, UpdateThreadsAndHelperCpusAreReadAndChecked) {
   EXPECT_EQ(read("service: {update_threads: 1, update_helper_cpus: [0]}").update_threads, 1);
 }
 
+TEST(ServiceConfigTest, ThePaceIsOffByDefaultAndIsReadAndChecked) {
+  EXPECT_EQ(read("{}").env_steps_per_policy, 0.0);
+  EXPECT_DOUBLE_EQ(read("{}").pace_stall, 0.05);
+  const ServiceConfig paced = read("service: {env_steps_per_policy: 5.5, pace_stall: 0.2}");
+  EXPECT_DOUBLE_EQ(paced.env_steps_per_policy, 5.5);
+  EXPECT_DOUBLE_EQ(paced.pace_stall, 0.2);
+  EXPECT_NE(error_of("service: {env_steps_per_policy: -1}").find("service.env_steps_per_policy = -1"),
+            std::string::npos);
+  EXPECT_NE(error_of("service: {env_steps_per_policy: .nan}").find("env_steps_per_policy"), std::string::npos);
+  EXPECT_NE(error_of("service: {pace_stall: 0}").find("service.pace_stall = 0"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mact::common::dds

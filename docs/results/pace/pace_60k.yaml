@@ -1,0 +1,4 @@
+base: deploy/configs/cluster_10_reference.yaml
+learner: {config: RUNDIR/pace_train.yaml, extra_args: [-n, "60000"]}
+discriminator: {config: RUNDIR/pace_train.yaml, idle_priority: true}
+actors: {config: RUNDIR/pace_train.yaml}
