@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <ctime>
 #include <deque>
 #include <memory>
@@ -42,6 +43,12 @@ void ActorServiceConfig::validate() const {
   common::require(warmup_env_steps >= 0, "actor", "warmup_env_steps", static_cast<double>(warmup_env_steps),
                   ">= 0");
   common::require(max_env_steps >= 0, "actor", "max_env_steps", static_cast<double>(max_env_steps), ">= 0");
+  common::require(num_arenas >= 1, "actor", "num_arenas", num_arenas, ">= 1");
+}
+
+std::int64_t ActorServiceConfig::warmup_steps() const {
+  return static_cast<std::int64_t>(std::llround(static_cast<double>(warmup_env_steps) * rollout.num_arenas /
+                                                static_cast<double>(num_arenas)));
 }
 
 ActorServiceConfig load_actor_config(const std::string& path) {
@@ -53,6 +60,7 @@ ActorServiceConfig load_actor_config(const std::string& path) {
   reader.read("train_arrival_mode", arrival_mode);
   reader.read("seed", config.base_seed);
   reader.read("num_arenas", config.rollout.num_arenas);
+  config.num_arenas = config.rollout.num_arenas;
   reader.read("warmup_env_steps", config.warmup_env_steps);
   config.service = common::dds::read_service_config(reader);
   common::dds::mark_trainer_keys(reader);
@@ -89,9 +97,11 @@ void ActorService::run() {
   dds::Reader<mact::msg::LearnerStatsPubSubType> learner_stats_reader(
       participant, dds::topic_name(sc.topic_prefix, dds::kLearnerStatsTopic), dds::kStatsQos.reader);
 
-  spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}{}",
+  const std::int64_t warmup_steps = config_.warmup_steps();
+  spdlog::info("actor {} (incarnation {}): {} arenas x {} agents, chunks of {} steps, domain {}, random actions "
+               "for its first {} env steps (its arenas' share of warmup_env_steps {} over {} arenas){}",
                rollout_config.actor_id, rollout_config.incarnation, rollout.num_arenas(), rollout.agents_per_arena(),
-               rollout_config.chunk_length, sc.domain,
+               rollout_config.chunk_length, sc.domain, warmup_steps, config_.warmup_env_steps, config_.num_arenas,
                sc.env_steps_per_policy > 0.0
                    ? fmt::format(", {} env steps per policy version", sc.env_steps_per_policy)
                    : "");
@@ -265,7 +275,7 @@ void ActorService::run() {
     // the benchmark's synthetic chunks only stop at kMaxPendingChunks.
     // Past its warm-up a paced actor also waits for the learner's next
     // policy version once it has taken the steps the last one bought.
-    const bool paced = !config_.synthetic && counters_.env_steps >= config_.warmup_env_steps &&
+    const bool paced = !config_.synthetic && counters_.env_steps >= warmup_steps &&
                        !pacer.may_step(Clock::now());
     if (pending_chunks() >= kMaxPendingChunks || (!config_.synthetic && learner_pausing()) || paced) {
       // The learner is slow (its rate limiter) or away: wait, never drop.
@@ -292,7 +302,7 @@ void ActorService::run() {
       stats_if_due();
       continue;
     }
-    if (counters_.env_steps < config_.warmup_env_steps) {
+    if (counters_.env_steps < warmup_steps) {
       rollout.act_random(rng);
       // The version the actor holds (0 before the first): what the learner
       // measures policy lag (and max_policy_lag) by is the time a step waited.

@@ -30,7 +30,13 @@ struct ActorServiceConfig {
   common::ScenarioConfig scenario;  ///< training scenario (arrival mode applied)
   common::RolloutConfig rollout;            ///< actor_id, incarnation and seed set by the caller
   std::uint64_t base_seed = 1;      ///< the run seed; rollout.seed derives from it, the id and incarnation
-  std::int64_t warmup_env_steps = 2000;  ///< random actions for this actor's first env steps, >= 0
+  /// Random actions for the training's first env steps, >= 0: as in the
+  /// in-process trainer, over `num_arenas` arenas in all, so an actor of
+  /// rollout.num_arenas arenas takes its share (warmup_steps()).
+  std::int64_t warmup_env_steps = 2000;
+  /// The training's arenas (num_arenas as the config gives it, before
+  /// --arenas): what warmup_env_steps is spread over, >= 1.
+  int num_arenas = 4;
   common::dds::ServiceConfig service;
   /// Stop after this many env steps (0: run until stopped); for tests and benchmarks.
   std::int64_t max_env_steps = 0;
@@ -39,6 +45,10 @@ struct ActorServiceConfig {
   bool synthetic = false;
 
   void validate() const;
+  /// This actor's random warm-up: warmup_env_steps x rollout.num_arenas /
+  /// num_arenas, rounded (2 of 4 arenas: 1,000 of 2,000), so that actors
+  /// that together step the training's arenas take one process's warm-up.
+  std::int64_t warmup_steps() const;
 };
 
 /// Reads the actor's keys of a training config (scenario, train_arrival_mode,
