@@ -4,11 +4,12 @@
 # two stages, the same learning rates - plus how the service hands the steps
 # over (docs/RESULTS.md section 27):
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
-# Every step travels as its own chunk, the learner pauses the actors at 64
-# staged chunks (about 3 env steps of two 2-arena actors) and keeps its updates
-# within 20 of one per env step, so the actors act with a policy about one
-# version (at most ~50 updates) old and each step reaches the learner at once,
-# as in one process. With the service's defaults (50-step chunks, a mark of
+# Every step travels as its own chunk, the learner pauses the actors above 64
+# staged chunks (they overshoot it: ~300 staged at an ingest, docs/RESULTS.md
+# section 30) and keeps its updates within 20 of one per env step, so the
+# actors act with a policy about one version (~45 updates) old, near one
+# process's 0-4. Each actor takes its 2 arenas' share of warmup_env_steps
+# (1,000 of 2,000), so the learner gets one process's random warm-up. With the service's defaults (50-step chunks, a mark of
 # 256, a band of 500) the actors' policy was ~23 versions old, and the first
 # stage ended with 2-3 times one process's contact; at 3e-4 it oscillated, so
 # until section 27 the cluster ran the first stage's actor at 1e-4
