@@ -435,6 +435,41 @@ TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
   EXPECT_LT(lag, 1.5) << "versions (a version per 50 updates); learner log:\n" << log("learner");
 }
 
+// The learner's side of an actor, played by a test: a transitions reader
+// whose samples are taken at once (so that DDS's backpressure never stops the
+// actor) and a policy writer with a fresh policy for the 10-agent arena.
+struct PlayedLearner {
+  explicit PlayedLearner(std::uint32_t domain)
+      : participant(domain),
+        transitions(participant, dds::topic_name(dds::kTransitionsTopic), dds::kTransitionsQos.reader),
+        policy_writer(participant, dds::topic_name(dds::kPolicyTopic), dds::kPolicyQos.writer),
+        arena(common::load_scenario_config("deploy/configs/scenario_10.yaml")),
+        rng(1),
+        policy(arena.obs_dim(), common::Arena::kActionDim, {64, 64}, arena.obs_spec().hash(), rng) {}
+  /// Publishes the policy as `version`.
+  bool publish(std::uint64_t version) {
+    dds::to_msg(policy, version, 0, policy_msg);
+    return policy_writer.write(policy_msg);
+  }
+  /// Takes every sample there is; returns the chunks taken (also added to `received`).
+  std::uint64_t take() {
+    std::uint64_t n = 0;
+    mact::msg::TransitionBatch batch;
+    while (transitions.take(batch)) n += batch.chunks().size();
+    received += n;
+    return n;
+  }
+
+  dds::Participant participant;
+  dds::Reader<mact::msg::TransitionBatchPubSubType> transitions;
+  dds::Writer<mact::msg::PolicyPubSubType> policy_writer;
+  common::Arena arena;
+  common::Rng rng;
+  common::GaussianPolicy policy;
+  mact::msg::Policy policy_msg;
+  std::uint64_t received = 0;
+};
+
 // The learner pauses its actors while it evaluates or writes a checkpoint,
 // and a checkpoint holding a large buffer takes seconds, during which it
 // sends no stats. Here the test plays the learner (a policy, a transitions
@@ -444,31 +479,14 @@ TEST_F(ServiceTest, ActorsPauseWithTheStagingSoThePolicyLagStaysSmall) {
 // writer goes away while it is paused.
 TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
   constexpr std::uint32_t kDomain = 67;
-  dds::Participant participant(kDomain);
-  dds::Reader<mact::msg::TransitionBatchPubSubType> transitions(
-      participant, dds::topic_name(dds::kTransitionsTopic), dds::kTransitionsQos.reader);
-  dds::Writer<mact::msg::PolicyPubSubType> policy_writer(participant, dds::topic_name(dds::kPolicyTopic),
-                                                        dds::kPolicyQos.writer);
+  PlayedLearner learner(kDomain);
   auto stats_writer = std::make_unique<dds::Writer<mact::msg::LearnerStatsPubSubType>>(
-      participant, dds::topic_name(dds::kLearnerStatsTopic), dds::kStatsQos.writer);
-  const common::Arena arena(common::load_scenario_config("deploy/configs/scenario_10.yaml"));
-  common::Rng rng(1);
-  const common::GaussianPolicy policy(arena.obs_dim(), common::Arena::kActionDim, {64, 64},
-                                      arena.obs_spec().hash(), rng);
-  mact::msg::Policy policy_msg;
-  dds::to_msg(policy, 1, 0, policy_msg);
-  ASSERT_TRUE(policy_writer.write(policy_msg));
+      learner.participant, dds::topic_name(dds::kLearnerStatsTopic), dds::kStatsQos.writer);
+  ASSERT_TRUE(learner.publish(1));
 
   actor(kDomain, 1);
-  // Every sample is taken at once, so that DDS's backpressure never stops the actor.
-  std::uint64_t received = 0;
-  auto take = [&] {
-    std::uint64_t n = 0;
-    mact::msg::TransitionBatch batch;
-    while (transitions.take(batch)) n += batch.chunks().size();
-    received += n;
-    return n;
-  };
+  const std::uint64_t& received = learner.received;
+  auto take = [&] { return learner.take(); };
   auto tell = [&](bool waiting) {
     mact::msg::LearnerStats stats;
     stats.inserts_waiting(waiting);
@@ -510,30 +528,15 @@ TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
 // version with 2 arenas of 10 robots are 2 steps, 40 one-step chunks.
 TEST_F(ServiceTest, APacedActorStepsWhatEachPolicyVersionBuys) {
   constexpr std::uint32_t kDomain = 68;
-  dds::Participant participant(kDomain);
-  dds::Reader<mact::msg::TransitionBatchPubSubType> transitions(
-      participant, dds::topic_name(dds::kTransitionsTopic), dds::kTransitionsQos.reader);
-  dds::Writer<mact::msg::PolicyPubSubType> policy_writer(participant, dds::topic_name(dds::kPolicyTopic),
-                                                        dds::kPolicyQos.writer);
-  const common::Arena arena(common::load_scenario_config("deploy/configs/scenario_10.yaml"));
-  common::Rng rng(1);
-  const common::GaussianPolicy policy(arena.obs_dim(), common::Arena::kActionDim, {64, 64},
-                                      arena.obs_spec().hash(), rng);
-  mact::msg::Policy policy_msg;
-  auto publish = [&](std::uint64_t version) {
-    dds::to_msg(policy, version, 0, policy_msg);
-    ASSERT_TRUE(policy_writer.write(policy_msg));
-  };
+  PlayedLearner learner(kDomain);
+  auto publish = [&](std::uint64_t version) { ASSERT_TRUE(learner.publish(version)); };
   const std::string config = dir_.file("paced.yaml");
   std::ofstream(config) << "base: " << kConfig << "\nwarmup_env_steps: 0\nnum_arenas: 2\n"
                         << "service: {chunk_length: 1, env_steps_per_policy: 4, pace_stall: 3}\n";
   publish(1);
   start("actor_1", {kBin + "/actor/mact_actor", "-c", config, "--domain", std::to_string(kDomain), "--actor-id", "1"});
-  std::uint64_t received = 0;
-  auto take = [&] {
-    mact::msg::TransitionBatch batch;
-    while (transitions.take(batch)) received += batch.chunks().size();
-  };
+  const std::uint64_t& received = learner.received;
+  auto take = [&] { learner.take(); };
   ASSERT_TRUE(wait_until([&] {
     take();
     return received > 0;
