@@ -29,10 +29,10 @@ namespace mact::actor {
 class StepPacer {
  public:
   using Clock = std::chrono::steady_clock;
-  static constexpr std::chrono::milliseconds kDefaultStall{50};
 
-  /// env_steps_per_policy 0: no pacing (may_step is always true).
-  StepPacer(double env_steps_per_policy, int arenas, std::chrono::nanoseconds stall = kDefaultStall)
+  /// env_steps_per_policy 0: no pacing (may_step is always true); stall:
+  /// service.pace_stall.
+  StepPacer(double env_steps_per_policy, int arenas, std::chrono::nanoseconds stall)
       : per_version_(env_steps_per_policy), cost_(static_cast<double>(arenas)), stall_(stall) {}
 
   bool enabled() const { return per_version_ > 0.0; }

@@ -328,11 +328,9 @@ void LearnerService::run() {
   // chunks of one step), until `max` chunks are taken; decoded, undecodable
   // chunks counted and dropped. Returns how many chunks it took.
   std::size_t staging_peak = 0;  // most chunks staging held at once
-  struct {
-    double sum = 0.0;
-    std::uint64_t count = 0;
-    double mean() const { return count == 0 ? 0.0 : sum / static_cast<double>(count); }
-  } staging_at_ingest;  // chunks staging held when one went into the buffer (itself included)
+  // Chunks staging held when one went into the buffer (itself included),
+  // summed over the ingests (counters_.chunks_received counts them).
+  double staging_at_ingest_sum = 0.0;
   auto take_chunks = [&](std::size_t max) {
     std::size_t taken = 0;
     while (taken < max && staging.size() < kStagingMax && chunk_reader.take(batch_msg)) {
@@ -348,8 +346,7 @@ void LearnerService::run() {
   // Staging's first chunk into the buffer (or its drop counters).
   auto ingest_front = [&] {
     const common::TransitionChunk& chunk = staging.front();
-    staging_at_ingest.sum += static_cast<double>(staging.size());
-    ++staging_at_ingest.count;
+    staging_at_ingest_sum += static_cast<double>(staging.size());
     ++counters_.chunks_received;
     const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
     if (core.ingest(chunk) == IngestStatus::kAccepted) {
@@ -497,7 +494,10 @@ void LearnerService::run() {
                b.dropped_total(), core.counters().dropped_stale, core.counters().dropped_bad_version, b.gaps,
                core.policy_version(), run.seconds(), config_.output_dir, counters_.betas_applied,
                b.new_incarnations, core.mean_policy_lag(), core.mean_policy_lag() * sc.policy_every, staging_peak,
-               sc.staging_high_water, staging_at_ingest.mean());
+               sc.staging_high_water,
+               counters_.chunks_received == 0
+                   ? 0.0
+                   : staging_at_ingest_sum / static_cast<double>(counters_.chunks_received));
 }
 
 }  // namespace mact::learner

@@ -9,6 +9,7 @@ namespace {
 
 using Clock = StepPacer::Clock;
 using std::chrono::milliseconds;
+constexpr milliseconds kStall{50};  // service.pace_stall's default
 
 // Steps a pacer takes after one new version, at the version's instant.
 int steps_until_blocked(StepPacer& pacer, Clock::time_point now) {
@@ -21,7 +22,7 @@ int steps_until_blocked(StepPacer& pacer, Clock::time_point now) {
 }
 
 TEST(StepPacerTest, OffStepsFreely) {
-  StepPacer pacer(0.0, 2);
+  StepPacer pacer(0.0, 2, kStall);
   const Clock::time_point t0{};
   pacer.on_policy(t0);
   EXPECT_FALSE(pacer.enabled());
@@ -30,7 +31,7 @@ TEST(StepPacerTest, OffStepsFreely) {
 
 TEST(StepPacerTest, EachVersionBuysItsEnvStepsAndAFractionCarriesOver) {
   // 5 env steps per version, 2 arenas: 2 steps (4 env steps, 1 left), then 3 (6), so 5 on the mean.
-  StepPacer pacer(5.0, 2);
+  StepPacer pacer(5.0, 2, kStall);
   Clock::time_point t{};
   int total = 0;
   std::vector<int> per_version;
@@ -47,7 +48,7 @@ TEST(StepPacerTest, EachVersionBuysItsEnvStepsAndAFractionCarriesOver) {
 
 TEST(StepPacerTest, AnActorThatWaitedDoesNotBurst) {
   // Versions it did not use (it was busy elsewhere) leave at most one version's worth plus a step.
-  StepPacer pacer(6.0, 2);
+  StepPacer pacer(6.0, 2, kStall);
   Clock::time_point t{};
   for (int v = 0; v < 20; ++v) {
     t += milliseconds(1);
@@ -77,7 +78,7 @@ TEST(StepPacerTest, BeforeAnyVersionAndAfterAStallItStepsOn) {
 
 TEST(StepPacerTest, ACreditBelowOneStepAccumulatesOverVersions) {
   // 1 env step per version, 4 arenas: one step per 4 versions.
-  StepPacer pacer(1.0, 4);
+  StepPacer pacer(1.0, 4, kStall);
   Clock::time_point t{};
   std::vector<int> steps;
   for (int v = 0; v < 8; ++v) {
