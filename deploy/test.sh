@@ -8,6 +8,6 @@ cd "$(dirname "$0")/.."
 bash deploy/setup.sh
 bash deploy/build.sh -DMACT_WERROR=ON
 # Stale shared-memory segments from killed runs would confuse DDS tests.
-fastdds shm clean > /dev/null 2>&1 || true
+bash deploy/shm_clean.sh > /dev/null || true
 cd "${MACT_BUILD_DIR:-build}"
 ctest --output-on-failure -L 'unit|integration|learning' -j 2

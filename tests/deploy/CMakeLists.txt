@@ -21,3 +21,8 @@ add_dependencies(launch_test mact_launch)
 
 # Unit: the monitor's view of the cluster (no DDS).
 mact_add_test(NAME monitor_test SOURCES monitor_test.cpp LIBS mact::monitor LABEL unit TIMEOUT 60)
+
+# Unit: deploy/shm_clean.sh removes the data-sharing segments nothing maps
+# and keeps a mapped one (in a temp folder, never /dev/shm).
+add_test(NAME shm_clean_test COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shm_clean_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(shm_clean_test PROPERTIES LABELS unit TIMEOUT 60)
