@@ -15,7 +15,8 @@
 # until section 27 the cluster ran the first stage's actor at 1e-4
 # (experiments/train_10_cluster_actor_1e-4.yaml), inside issue 12's target on
 # twelve of twenty-seven runs. This file: section 27's runs; side by side with one
-# process on fifteen seeds: section 28.
+# process on seventeen seeds: sections 28-29 (twelve inside), and with the
+# warm-up share: sections 30-31 (eleven inside; one process all seventeen).
 base: deploy/configs/train_10.yaml
 output_dir: runs/train_10_cluster
 service:
