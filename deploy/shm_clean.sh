@@ -11,13 +11,14 @@
 # it can read in /proc/<pid>/maps. MACT_SHM_DIR: another folder to check
 # instead of /dev/shm (then `fastdds shm clean`, which knows only /dev/shm,
 # is not run; the tests use it).
+dry_run=0
 case "${1:-}" in
   -h|--help) sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
-  --dry-run|"") ;;
+  --dry-run) dry_run=1 ;;
+  "") ;;
   *) echo "shm_clean: unknown option '$1' (see --help)" >&2; exit 2 ;;
 esac
 set -uo pipefail
-dry_run=0; [ "${1:-}" = --dry-run ] && dry_run=1
 shm=${MACT_SHM_DIR:-/dev/shm}
 
 if [ "$dry_run" -eq 0 ] && [ "$shm" = /dev/shm ]; then

@@ -485,8 +485,6 @@ TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
   ASSERT_TRUE(learner.publish(1));
 
   actor(kDomain, 1);
-  const std::uint64_t& received = learner.received;
-  auto take = [&] { return learner.take(); };
   auto tell = [&](bool waiting) {
     mact::msg::LearnerStats stats;
     stats.inserts_waiting(waiting);
@@ -498,13 +496,14 @@ TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
   auto take_for = [&](milliseconds span) {
     std::uint64_t n = 0;
     wait_until([&] {
-      n += take();
+      n += learner.take();
       return false;
     }, span);
     return n;
   };
   tell(false);
-  ASSERT_TRUE(wait_until([&] { return take() > 0 && received > 2000; }, seconds(60))) << log("actor_1");
+  ASSERT_TRUE(wait_until([&] { return learner.take() > 0 && learner.received > 2000; }, seconds(60)))
+      << log("actor_1");
 
   tell(true);
   take_for(milliseconds(1000));  // what was on its way when the pause came
@@ -512,13 +511,13 @@ TEST_F(ServiceTest, ActorsStayPausedWhileTheLearnerIsBusy) {
                                               << log("actor_1");
 
   tell(false);
-  ASSERT_TRUE(wait_until([&] { return take() > 0; }, seconds(10))) << "the actor goes on when told";
+  ASSERT_TRUE(wait_until([&] { return learner.take() > 0; }, seconds(10))) << "the actor goes on when told";
 
   tell(true);
   take_for(milliseconds(500));
   ASSERT_EQ(take_for(milliseconds(1000)), 0u) << log("actor_1");
   stats_writer.reset();  // the learner's stats writer goes, its policy and transitions stay
-  EXPECT_TRUE(wait_until([&] { return take() > 0; }, seconds(10)))
+  EXPECT_TRUE(wait_until([&] { return learner.take() > 0; }, seconds(10)))
       << "a learner gone pauses no one; actor log:\n" << log("actor_1");
 }
 
@@ -535,28 +534,26 @@ TEST_F(ServiceTest, APacedActorStepsWhatEachPolicyVersionBuys) {
                         << "service: {chunk_length: 1, env_steps_per_policy: 4, pace_stall: 3}\n";
   publish(1);
   start("actor_1", {kBin + "/actor/mact_actor", "-c", config, "--domain", std::to_string(kDomain), "--actor-id", "1"});
-  const std::uint64_t& received = learner.received;
-  auto take = [&] { learner.take(); };
   ASSERT_TRUE(wait_until([&] {
-    take();
-    return received > 0;
+    learner.take();
+    return learner.received > 0;
   }, seconds(60))) << log("actor_1");
   wait_until([&] {
-    take();
+    learner.take();
     return false;
   }, milliseconds(1000));
-  EXPECT_EQ(received, 40u) << "version 1 buys 2 steps of 20 robots; actor log:\n" << log("actor_1");
+  EXPECT_EQ(learner.received, 40u) << "version 1 buys 2 steps of 20 robots; actor log:\n" << log("actor_1");
   publish(2);
   wait_until([&] {
-    take();
+    learner.take();
     return false;
   }, milliseconds(1000));
-  EXPECT_EQ(received, 80u) << "version 2 buys 2 more; actor log:\n" << log("actor_1");
+  EXPECT_EQ(learner.received, 80u) << "version 2 buys 2 more; actor log:\n" << log("actor_1");
   // No version for pace_stall (3 s) since version 2: the actor steps on.
   EXPECT_TRUE(wait_until([&] {
-    take();
-    return received > 400;
-  }, seconds(10))) << received << " chunks; actor log:\n" << log("actor_1");
+    learner.take();
+    return learner.received > 400;
+  }, seconds(10))) << learner.received << " chunks; actor log:\n" << log("actor_1");
 }
 
 // Must-show (8): a Cyclone DDS reader (another vendor, as ROS 2 tools use)
