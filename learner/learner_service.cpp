@@ -30,6 +30,7 @@
 #include "learner/learner_core.h"
 #include "learner/policy_selector.h"
 #include "learner/rate_limiter.h"
+#include "learner/stats_clock.h"
 #include "learner/training_run.h"
 
 namespace mact::learner {
@@ -224,6 +225,7 @@ void LearnerService::run() {
 
   const auto start = Clock::now();
   auto last_stats = start;
+  StatsClock stats_clock(sc.stats_period, sc.update_count_period, start);
   std::int64_t last_stats_updates = core.updates();
   auto last_beta_change = start;
   bool have_beta = state.beta_version > 0;
@@ -433,7 +435,8 @@ void LearnerService::run() {
       state.next_eval += config_.eval_every;
     }
     const auto now = Clock::now();
-    if (std::chrono::duration<double>(now - last_stats).count() >= sc.stats_period) publish_stats(now, true);
+    const StatsClock::Due stats_due = stats_clock.next(now);
+    if (stats_due != StatsClock::Due::kNone) publish_stats(now, stats_due == StatsClock::Due::kPeriodic);
     double steps_per_second = 0.0;
     double updates_per_second = 0.0;
     if (run.progress_due(state.env_steps, core.updates(), steps_per_second, updates_per_second)) {

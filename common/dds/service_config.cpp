@@ -17,6 +17,7 @@ void ServiceConfig::validate() const {
   require_non_negative(c, "env_steps_per_policy", env_steps_per_policy);
   require_positive(c, "pace_stall", pace_stall);
   require_positive(c, "stats_period", stats_period);
+  require_non_negative(c, "update_count_period", update_count_period);
   require_positive(c, "beta_period", beta_period);
   require_positive(c, "discriminator_steps_per_second", discriminator_steps_per_second);
   require(update_threads >= 0 && update_threads <= 2, c, "update_threads", update_threads, "0 (auto), 1 or 2");
@@ -49,6 +50,7 @@ ServiceConfig read_service_config(FieldReader& parent) {
   r.read("env_steps_per_policy", config.env_steps_per_policy);
   r.read("pace_stall", config.pace_stall);
   r.read("stats_period", config.stats_period);
+  r.read("update_count_period", config.update_count_period);
   r.read("beta_period", config.beta_period);
   r.read("discriminator_steps_per_second", config.discriminator_steps_per_second);
   r.read("update_threads", config.update_threads);

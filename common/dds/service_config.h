@@ -43,6 +43,10 @@ struct ServiceConfig {
   /// it waits for data), > 0.
   double pace_stall = 0.05;
   double stats_period = 1.0;           ///< seconds between stats samples, > 0
+  /// learner: seconds between extra mact/learner_stats samples between the
+  /// periodic ones (the current counts, the last window's rates), which clock
+  /// the discriminator's steps (learner/stats_clock.h); 0: none. >= 0.
+  double update_count_period = 0.0;
   double beta_period = 1.0;            ///< discriminator: seconds between mact/beta samples, > 0
   /// discriminator: energy-model steps per second of wall time at most (> 0);
   /// the in-process trainer does one per discriminator_every updates.

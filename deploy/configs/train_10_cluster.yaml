@@ -2,24 +2,34 @@
 # command: deploy/configs/cluster_10.yaml points its learner, discriminator and
 # actors here). It is train_10.yaml, mact_train's recipe, unchanged - the same
 # two stages, the same learning rates - plus how the service hands the steps
-# over (docs/RESULTS.md section 27):
+# over, clocked as one process steps (docs/RESULTS.md sections 27 and 32;
+# docs/CLUSTER.md, "Clocked as one process"):
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
-# Every step travels as its own chunk, the learner pauses the actors above 64
-# staged chunks (they overshoot it: ~300 staged at an ingest, docs/RESULTS.md
-# section 30) and keeps its updates within 20 of one per env step, so the
-# actors act with a policy about one version (~45 updates) old, near one
-# process's 0-4. Each actor takes its 2 arenas' share of warmup_env_steps
-# (1,000 of 2,000), so the learner gets one process's random warm-up. With the service's defaults (50-step chunks, a mark of
-# 256, a band of 500) the actors' policy was ~23 versions old, and the first
-# stage ended with 2-3 times one process's contact; at 3e-4 it oscillated, so
-# until section 27 the cluster ran the first stage's actor at 1e-4
-# (experiments/train_10_cluster_actor_1e-4.yaml), inside issue 12's target on
-# twelve of twenty-seven runs. This file: section 27's runs; side by side with one
-# process on seventeen seeds: sections 28-29 (twelve inside), and with the
-# warm-up share: sections 30-31 (eleven inside; one process all seventeen).
+# Every step travels as its own chunk. The learner publishes a policy every 4
+# updates, the 4 env steps of one step of cluster_10.yaml's two 2-arena actors,
+# and each version buys each actor one step of its 2 arenas; the learner keeps
+# within 1 update of one per env step. So an actor acts with the policy after
+# the updates for the step before (0.8 versions, ~3 updates, on the mean; one
+# process 0-4 updates). The learner's update count (an extra stats sample
+# every 10 ms) and beta (every 5 ms) travel at 100-200 Hz instead of once a
+# second, so the discriminator steps and beta reaches the learner as in one
+# process. Section 32 ran these settings with stats at 100 Hz (stats_period
+# 0.01, before update_count_period existed): the same samples for the
+# discriminator and the actors, the monitor's rates per 10 ms. Each actor
+# takes its 2 arenas' share of warmup_env_steps (1,000 of 2,000), so the
+# learner gets one process's random warm-up. With other actor counts or arenas keep
+#   policy_every = env_steps_per_policy x actors x updates_per_env_step
+# (env_steps_per_policy = the arenas of one actor): more actors than that
+# wait at the staging mark, with more lag. Unclocked (policy every 50
+# updates, band 20, no pace, sections 27-31: about two runs in three inside
+# issue 12's target; clocked, eight of eight): experiments/train_10_cluster_free_running.yaml.
 base: deploy/configs/train_10.yaml
 output_dir: runs/train_10_cluster
 service:
   chunk_length: 1               # steps per chunk (default 50: the transport's benchmark setting)
   staging_high_water: 64        # staged chunks above which the actors pause (default 256)
-  rate_error_buffer: 20         # updates the learner may drift from one per env step (default 500)
+  policy_every: 4               # updates between policies (default 50): one per step of both actors
+  env_steps_per_policy: 2       # env steps an actor takes per policy version (default 0: unpaced)
+  rate_error_buffer: 1          # updates the learner may drift from one per env step (default 500)
+  update_count_period: 0.01     # seconds between the learner's update-count samples: the discriminator's step clock (default 0: once per stats_period, 1 s)
+  beta_period: 0.005            # seconds between beta samples (default 1)

@@ -238,10 +238,25 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
   // The learner's update on the threads the machine gives it (service.update_threads 0: two on
-  // two cores), the discriminator alone under SCHED_IDLE (docs/RESULTS.md section 26).
+  // two cores); the discriminator at normal priority: under SCHED_IDLE it fell ~2,000 steps
+  // behind the clocked learner (docs/RESULTS.md section 32).
   EXPECT_TRUE(config.pin_learner);
   const std::vector<std::string>& argv = plans[0].spec.argv;
   EXPECT_EQ(std::find(argv.begin(), argv.end(), "--update-threads"), argv.end());
+  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+}
+
+// The cluster as shipped until section 32: free-running actors, the discriminator idle.
+TEST(ShippedClusterConfigTest, FreeRunningOverlayChangesTheHandOverAndTheDiscriminatorsPriority) {
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_free_running.yaml");
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 4u);
+  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
+    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_free_running.yaml");
+  }
+  EXPECT_EQ(plans[3].spec.log_path, "runs/experiments/cluster_10_free_running/logs/actor_2.log");
+  EXPECT_TRUE(config.pin_learner);
   for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
 }
 

@@ -214,9 +214,11 @@ TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
 
 // The cluster's recipe (train_10_cluster.yaml, what cluster_10.yaml's processes
 // read) is train_10.yaml's learning recipe unchanged plus the service's
-// hand-over: every step its own chunk, the actors paused at 64 staged chunks,
-// a rate band of 20 updates (docs/RESULTS.md section 27).
-TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAOneStepHandOver) {
+// hand-over, clocked as one process steps: every step its own chunk, a policy
+// per step of both 2-arena actors (4 updates), one step of an actor's arenas
+// per version, a rate band of 1 update, the update count and beta at 100-200 Hz
+// (docs/RESULTS.md sections 27 and 32).
+TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAClockedOneStepHandOver) {
   const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
   const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
   ASSERT_EQ(cluster.stages.size(), 2u);
@@ -230,12 +232,39 @@ TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAOneStepHandOver) {
     const common::dds::ServiceConfig& service = cluster.stages[k].config.service;
     EXPECT_EQ(service.chunk_length, 1);
     EXPECT_EQ(service.staging_high_water, 64);
-    EXPECT_EQ(service.rate_error_buffer, 20.0);
-    EXPECT_EQ(service.policy_every, defaults.policy_every);
+    // One version per step of cluster_10.yaml's two actors of 2 arenas, at one update per env step.
+    EXPECT_EQ(cluster.stages[k].config.updates_per_env_step, 1.0);
+    EXPECT_EQ(service.policy_every, 4);
+    EXPECT_EQ(service.env_steps_per_policy, 2.0);
+    EXPECT_EQ(service.rate_error_buffer, 1.0);
+    EXPECT_EQ(service.stats_period, defaults.stats_period);
+    EXPECT_EQ(service.update_count_period, 0.01);
+    EXPECT_EQ(service.beta_period, 0.005);
     EXPECT_EQ(ten.stages[k].config.service.chunk_length, defaults.chunk_length);
   }
   EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
   EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
+}
+
+// The cluster's hand-over of sections 27-31 (an experiment now): free-running
+// actors behind the staging mark, the rest of the recipe the same.
+TEST(TrainingStagesTest, FreeRunningClusterRecipeChangesOnlyTheClock) {
+  const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
+  const StagedTrainingPlan free_running =
+      load_training_stages("deploy/configs/experiments/train_10_cluster_free_running.yaml");
+  ASSERT_EQ(free_running.stages.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::vector<std::string> learning = stage_differences(free_running, cluster, k, true);
+    EXPECT_TRUE(learning.empty()) << ::testing::PrintToString(learning);
+    const common::dds::ServiceConfig& service = free_running.stages[k].config.service;
+    EXPECT_EQ(service.chunk_length, 1);
+    EXPECT_EQ(service.staging_high_water, 64);
+    EXPECT_EQ(service.policy_every, 50);
+    EXPECT_EQ(service.env_steps_per_policy, 0.0);
+    EXPECT_EQ(service.rate_error_buffer, 20.0);
+    EXPECT_EQ(service.update_count_period, 0.0);
+    EXPECT_EQ(service.beta_period, 1.0);
+  }
 }
 
 // The cluster's recipe until section 27 (an experiment now): the first

@@ -60,5 +60,13 @@ TEST(ServiceConfigTest, ThePaceIsOffByDefaultAndIsReadAndChecked) {
   EXPECT_NE(error_of("service: {pace_stall: 0}").find("service.pace_stall = 0"), std::string::npos);
 }
 
+TEST(ServiceConfigTest, TheUpdateCountSamplesAreOffByDefaultAndAreReadAndChecked) {
+  EXPECT_EQ(read("{}").update_count_period, 0.0);
+  EXPECT_DOUBLE_EQ(read("service: {update_count_period: 0.01}").update_count_period, 0.01);
+  EXPECT_NE(error_of("service: {update_count_period: -0.5}").find("service.update_count_period = -0.5"),
+            std::string::npos);
+  EXPECT_NE(error_of("service: {update_count_period: .nan}").find("update_count_period"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace mact::common::dds

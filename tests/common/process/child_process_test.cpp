@@ -186,9 +186,12 @@ TEST(ChildProcessTest, CpusPinTheChild) {
 }
 
 // spec.idle_priority: the child (and what it starts) runs under SCHED_IDLE
-// (policy 5, field 41 of /proc/<pid>/stat); without it, SCHED_OTHER (0).
+// (policy 5, field 41 of /proc/<pid>/stat); without it, the parent's policy
+// (SCHED_OTHER, 0, unless the test itself runs under `chrt -i 0`).
 TEST(ChildProcessTest, IdlePriorityRunsTheChildUnderSchedIdle) {
   ScratchDir dir("mact_process_test");
+  const int parent_policy = sched_getscheduler(0);
+  ASSERT_GE(parent_policy, 0);
   for (const bool idle : {true, false}) {
     const std::string log = dir.file(idle ? "idle.log" : "normal.log");
     ProcessSpec spec = shell("idle", "echo policy=$(cut -d' ' -f41 /proc/self/stat)", log);
@@ -198,7 +201,8 @@ TEST(ChildProcessTest, IdlePriorityRunsTheChildUnderSchedIdle) {
     ASSERT_TRUE(status.has_value());
     EXPECT_TRUE(exited_cleanly(*status)) << describe_status(*status);
     const std::string text = read_file(log);
-    EXPECT_NE(text.find(idle ? "policy=5\n" : "policy=0\n"), std::string::npos) << idle << ": " << text;
+    const std::string expected = "policy=" + std::to_string(idle ? SCHED_IDLE : parent_policy) + "\n";
+    EXPECT_NE(text.find(expected), std::string::npos) << idle << ": " << text;
   }
 }
 #endif
