@@ -2,7 +2,7 @@
 # until section 32, the actors free-running behind the staging mark: a policy
 # every 50 updates, no pace, a rate band of 20 updates, the update count and
 # beta once a second (the actors' policy ~1 version, ~45 updates, old). 25 of 36 runs
-# inside issue 12's target (sections 28-31) against 8 of 9 clocked (section 32).
+# inside issue 12's target (sections 28-31) against 9 of 10 clocked (section 32).
 #   unshare -n sh -c 'ip link set lo up && exec build/deploy/tools/mact_launch \
 #     -c deploy/configs/experiments/cluster_10_free_running.yaml -s 1 -o runs/cluster_free_running_s1'
 base: deploy/configs/train_10_cluster.yaml
