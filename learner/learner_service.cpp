@@ -224,7 +224,6 @@ void LearnerService::run() {
   std::array<std::uint64_t, common::kNumChunkStatus> dropped{};
 
   const auto start = Clock::now();
-  auto last_stats = start;
   StatsClock stats_clock(sc.stats_period, sc.update_count_period, start);
   std::int64_t last_stats_updates = core.updates();
   auto last_beta_change = start;
@@ -271,10 +270,9 @@ void LearnerService::run() {
   LagWindow stats_lag;
   auto publish_stats = [&](Clock::time_point now, bool periodic) {
     if (periodic) {
-      const double dt = std::chrono::duration<double>(now - last_stats).count();
+      const double dt = stats_clock.window_seconds();  // the window this sample closes
       stats_updates_per_second = dt > 0 ? static_cast<float>(static_cast<double>(core.updates() - last_stats_updates) / dt)
                                   : 0.0f;
-      last_stats = now;
       last_stats_updates = core.updates();
       if (const std::optional<double> lag = stats_lag.next(core.counters())) stats_policy_lag = static_cast<float>(*lag);
     }
@@ -473,7 +471,9 @@ void LearnerService::run() {
   checkpoint();
   selector.write_final(core.sac().policy());
   core.sac().save_checkpoint(config_.output_dir + "/checkpoint.bin");
-  publish_stats(Clock::now(), true);
+  const auto final_stats = Clock::now();
+  stats_clock.close_window(final_stats);
+  publish_stats(final_stats, true);
   policy_writer.wait_for_acknowledgments(std::chrono::seconds(1));
   const common::BufferCounters& b = core.buffer().counters();
   const double ingest_seconds = std::chrono::duration<double>(last_accept - first_accept).count();

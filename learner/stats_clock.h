@@ -26,8 +26,7 @@ class StatsClock {
   /// The sample due at `now`, and marks it written.
   Due next(Clock::time_point now) {
     if (seconds(now - last_stats_) >= stats_period_) {
-      last_stats_ = now;
-      last_any_ = now;
+      close_window(now);
       return Due::kPeriodic;
     }
     if (count_period_ > 0.0 && seconds(now - last_any_) >= count_period_) {
@@ -37,6 +36,17 @@ class StatsClock {
     return Due::kNone;
   }
 
+  /// A periodic sample at `now` whatever the period (the learner's last one).
+  void close_window(Clock::time_point now) {
+    window_seconds_ = seconds(now - last_stats_);
+    last_stats_ = now;
+    last_any_ = now;
+  }
+
+  /// The length of the window the last periodic sample closed (its rates'
+  /// denominator); 0 before the first.
+  double window_seconds() const { return window_seconds_; }
+
  private:
   static double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
 
@@ -44,6 +54,7 @@ class StatsClock {
   double count_period_;
   Clock::time_point last_stats_;
   Clock::time_point last_any_;
+  double window_seconds_ = 0.0;
 };
 
 }  // namespace mact::learner

@@ -55,5 +55,20 @@ TEST(StatsClockTest, APeriodicSampleRestartsTheCountPeriod) {
   EXPECT_EQ(clock.next(start + milliseconds(70)), Due::kCount);
 }
 
+TEST(StatsClockTest, APeriodicSampleClosesTheWindowSinceTheLastOne) {
+  const StatsClock::Clock::time_point start{};
+  StatsClock clock(1.0, 0.01, start);
+  EXPECT_EQ(clock.window_seconds(), 0.0);
+  EXPECT_EQ(clock.next(start + milliseconds(500)), Due::kCount);
+  EXPECT_EQ(clock.window_seconds(), 0.0) << "a count sample closes no window";
+  EXPECT_EQ(clock.next(start + milliseconds(1200)), Due::kPeriodic);
+  EXPECT_DOUBLE_EQ(clock.window_seconds(), 1.2);
+  EXPECT_EQ(clock.next(start + milliseconds(2300)), Due::kPeriodic);
+  EXPECT_DOUBLE_EQ(clock.window_seconds(), 1.1);
+  clock.close_window(start + milliseconds(2400));  // the learner's last sample, before the period
+  EXPECT_DOUBLE_EQ(clock.window_seconds(), 0.1);
+  EXPECT_EQ(clock.next(start + milliseconds(2410)), Due::kCount) << "the count period restarts there";
+}
+
 }  // namespace
 }  // namespace mact::learner
