@@ -40,7 +40,9 @@ add_library(mact::ppo ALIAS mact_ppo)
 target_link_libraries(mact_ppo INTERFACE mact::local_trainer)
 
 # The learner process: LearnerCore + RateLimiter + DDS (learner_service.cpp is its adapter).
-add_library(mact_learner_service learner_service.cpp rate_limiter.cpp)
+add_library(mact_learner_service learner_service.cpp rate_limiter.cpp
+  # evaluations beside the updates (service.background_evaluation)
+  background_job.cpp)
 add_library(mact::learner_service ALIAS mact_learner_service)
 target_link_libraries(mact_learner_service PUBLIC mact::local_trainer mact::dds_messages spdlog::spdlog
   PRIVATE mact::process mact_warnings)

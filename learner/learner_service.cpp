@@ -26,6 +26,7 @@
 #include "idl/policyPubSubTypes.h"
 #include "idl/statsPubSubTypes.h"
 #include "idl/transitionsPubSubTypes.h"
+#include "learner/background_job.h"
 #include "learner/env_step_counter.h"
 #include "learner/learner_core.h"
 #include "learner/policy_selector.h"
@@ -250,16 +251,66 @@ void LearnerService::run() {
     ++counters_.checkpoints_written;
   };
   std::int64_t last_eval_env_steps = -1;
+  // Background (service.background_evaluation): the evaluation and the
+  // validation episodes run on a copy of the policy on the job's thread
+  // while the updates go on; the SAC state of the moment goes to a file the
+  // selector keeps as checkpoint_best.bin if it chooses the candidate.
+  // Declared after run and selector, which its jobs use: it is destroyed
+  // (waiting for the job in hand) before them.
+  std::optional<BackgroundJob> background;
+  if (sc.background_evaluation != dds::BackgroundEvaluation::kOff) {
+    background.emplace(sc.background_evaluation == dds::BackgroundEvaluation::kIdle);
+    spdlog::info("learner: evaluations run beside the updates, on a thread of their own{}",
+                 background->idle() ? " at idle priority"
+                 : sc.background_evaluation == dds::BackgroundEvaluation::kIdle
+                     ? " (SCHED_IDLE was refused: at normal priority)"
+                     : "");
+  }
+  long evaluations_started = 0;
+  if (background) {
+    // A learner killed during a background evaluation leaves its snapshot's state file.
+    std::error_code ignored;
+    for (const auto& entry : std::filesystem::directory_iterator(config_.output_dir, ignored)) {
+      const std::string name = entry.path().filename().string();
+      if (name.rfind(".checkpoint_candidate_", 0) == 0) std::filesystem::remove(entry.path(), ignored);
+    }
+  }
   auto evaluate_now = [&] {
     last_eval_env_steps = state.env_steps;
-    CurvePoint p = run.evaluate(config_.scenario, eval_policy, state.env_steps, core.updates());
-    p.beta = config_.algorithm == Algorithm::kMact ? core.beta() : 0.0;
-    p.energy = last_energy;
-    p.alpha = core.sac().alpha();
-    const SelectionCandidate c =
-        selector.consider(config_.scenario, eval_policy, core.sac(), state.env_steps, core.updates());
-    run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", p.beta, core.mean_policy_lag(),
-                              PolicySelector::describe(c)), {});
+    const double beta = config_.algorithm == Algorithm::kMact ? core.beta() : 0.0;
+    const float energy = last_energy;
+    const double alpha = core.sac().alpha();
+    const double lag = core.mean_policy_lag();
+    const std::int64_t env_steps = state.env_steps;
+    const std::int64_t updates = core.updates();
+    if (!background) {
+      CurvePoint p = run.evaluate(config_.scenario, eval_policy, env_steps, updates);
+      p.beta = beta;
+      p.energy = energy;
+      p.alpha = alpha;
+      const SelectionCandidate c = selector.consider(config_.scenario, eval_policy, core.sac(), env_steps, updates);
+      run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", beta, lag, PolicySelector::describe(c)), {});
+      return;
+    }
+    auto policy = std::make_shared<const common::GaussianPolicy>(core.sac().policy());
+    const double wall_seconds = run.seconds();
+    std::string sac_state;
+    if (selector.enabled()) {
+      sac_state = fmt::format("{}/.checkpoint_candidate_{}.bin", config_.output_dir, evaluations_started);
+      core.sac().save_checkpoint(sac_state);
+    }
+    ++evaluations_started;
+    background->run([&run, &selector, scenario = config_.scenario, name = to_string(config_.algorithm), policy,
+                     sac_state, wall_seconds, beta, energy, alpha, lag, env_steps, updates] {
+      common::GaussianMeanPolicy snapshot(*policy, name);
+      CurvePoint p = run.evaluate(scenario, snapshot, env_steps, updates, wall_seconds);
+      p.beta = beta;
+      p.energy = energy;
+      p.alpha = alpha;
+      SelectionCandidate c;
+      if (!sac_state.empty()) c = selector.consider_snapshot(scenario, snapshot, *policy, sac_state, env_steps, updates);
+      run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", beta, lag, PolicySelector::describe(c)), {});
+    });
   };
   // periodic: the stats_period sample, which also starts a new window;
   // otherwise an extra sample (the actors' pause flag changed), with
@@ -426,9 +477,10 @@ void LearnerService::run() {
     if (taken == 0 && updated == 0) chunk_reader.wait_for_data(std::chrono::milliseconds(1));
 
     if (state.env_steps >= state.next_eval) {
-      // No chunk is taken while the learner evaluates: the actors pause
-      // rather than pile up steps that would then wait behind the others.
-      set_inserts_waiting(true);
+      // In the loop (no background evaluation), no chunk is taken while the
+      // learner evaluates: the actors pause rather than pile up steps that
+      // would then wait behind the others.
+      if (!background) set_inserts_waiting(true);
       evaluate_now();
       state.next_eval += config_.eval_every;
     }
@@ -467,6 +519,11 @@ void LearnerService::run() {
     }
   }
   if (last_eval_env_steps != state.env_steps) evaluate_now();
+  if (background) {
+    background->wait();
+    spdlog::info("learner: {} evaluations beside the updates; the loop waited {:.1f} s for one to finish",
+                 background->finished(), background->waited_seconds());
+  }
   publish_policy();
   checkpoint();
   selector.write_final(core.sac().policy());

@@ -107,6 +107,26 @@ SelectionCandidate PolicySelector::consider(const common::ScenarioConfig& scenar
   return offer(c, sac.policy(), &sac);
 }
 
+SelectionCandidate PolicySelector::consider_snapshot(const common::ScenarioConfig& scenario,
+                                                     common::Policy& eval_policy,
+                                                     const common::GaussianPolicy& policy,
+                                                     const std::string& sac_state, std::int64_t env_steps,
+                                                     std::int64_t updates) {
+  SelectionCandidate c;
+  if (enabled()) {
+    const common::EvaluationResult eval = common::evaluate(scenario, eval_policy, seeds_);
+    c.env_steps = env_steps;
+    c.updates = updates;
+    c.episodes = eval.summary.episodes;
+    c.success_rate = eval.summary.success_rate;
+    c.danger_rate = eval.summary.danger_rate;
+    c = offer_to(c, policy, [&](const std::string& path) { fs::rename(sac_state, path); });
+  }
+  std::error_code ignored;
+  fs::remove(sac_state, ignored);  // not chosen (a chosen one was renamed away)
+  return c;
+}
+
 bool PolicySelector::ranks_above(const SelectionCandidate& a, const SelectionCandidate& b) {
   if (a.eligible != b.eligible) return a.eligible;
   return a.eligible ? a.score > b.score : a.success_rate > b.success_rate;
@@ -130,11 +150,17 @@ bool PolicySelector::chooses(const SelectionCandidate& c) {
 
 SelectionCandidate PolicySelector::offer(SelectionCandidate c, const common::GaussianPolicy& policy,
                                          const Sac* sac) {
+  if (sac == nullptr) return offer_to(c, policy, {});
+  return offer_to(c, policy, [sac](const std::string& path) { sac->save_checkpoint(path); });
+}
+
+SelectionCandidate PolicySelector::offer_to(SelectionCandidate c, const common::GaussianPolicy& policy,
+                                            const std::function<void(const std::string&)>& save_state) {
   c = scored(c);
   c.best = chooses(c);
   if (c.best) {
     policy.save(best_path(dir_));
-    if (sac) sac->save_checkpoint(best_checkpoint_path(dir_));
+    if (save_state) save_state(best_checkpoint_path(dir_));
     best_ = c;
   }
   std::ofstream out(csv_path(dir_), std::ios::app);

@@ -20,6 +20,7 @@
 /// `start_from: best`, learner/training_stages.h).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,16 @@ class PolicySelector {
   /// Off: does nothing and returns a candidate with episodes = 0.
   SelectionCandidate consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy, const Sac& sac,
                               std::int64_t env_steps, std::int64_t updates);
+  /// As consider(), for a snapshot evaluated off the training thread (the
+  /// learner process's background evaluation): `eval_policy` is the
+  /// deterministic view of `policy`, and `sac_state` a file the caller wrote
+  /// with the SAC state of that moment (Sac::save_checkpoint). When the
+  /// candidate is chosen the file becomes checkpoint_best.bin (renamed:
+  /// atomic); otherwise it is removed. Off: removes it and returns a
+  /// candidate with episodes = 0.
+  SelectionCandidate consider_snapshot(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
+                                       const common::GaussianPolicy& policy, const std::string& sac_state,
+                                       std::int64_t env_steps, std::int64_t updates);
   /// Scores `candidate` (success and danger set), appends it to
   /// selection.csv and, when it is chosen (it ranks above the top so far:
   /// eligible before not, then the higher score, or among the not eligible
@@ -116,6 +127,9 @@ class PolicySelector {
 
  private:
   SelectionCandidate scored(SelectionCandidate c) const;
+  /// offer(), with the chosen candidate's SAC state written by `save_state(path)` (or none).
+  SelectionCandidate offer_to(SelectionCandidate candidate, const common::GaussianPolicy& policy,
+                              const std::function<void(const std::string&)>& save_state);
   /// Updates top_ with `c` (scored) and says whether `c` is chosen.
   bool chooses(const SelectionCandidate& c);
 

@@ -45,14 +45,15 @@ double TrainingRun::seconds() const {
 }
 
 CurvePoint TrainingRun::evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
-                                 std::int64_t env_steps, std::int64_t updates) {
+                                 std::int64_t env_steps, std::int64_t updates, double wall_seconds) {
   const double t_eval = seconds();
   // Batched across arenas as the curves in docs/RESULTS.md were measured;
   // mact_evaluate batches per arena (parallel-independent metrics).
   const common::EvaluationResult eval = common::evaluate(scenario, policy, eval_seeds_, 16, {},
                                                        common::EvaluationBatching::kAcrossArenas);
-  CurvePoint p = curve_point(eval.summary, env_steps, seconds(), updates);
-  last_eval_seconds_ = p.wall_seconds - t_eval;
+  const double t_end = seconds();
+  CurvePoint p = curve_point(eval.summary, env_steps, wall_seconds >= 0.0 ? wall_seconds : t_end, updates);
+  last_eval_seconds_ = t_end - t_eval;
   episodes_.flush_into(p);
   return p;
 }

@@ -34,8 +34,12 @@ class TrainingRun {
   /// Runs the evaluation protocol (common::evaluate, stop mode, deterministic
   /// `policy`) and returns its curve point, with the training episodes counted
   /// since the previous point. The caller adds its own fields, then record()s it.
+  /// `wall_seconds` >= 0: the point's wall_seconds (a snapshot's, evaluated
+  /// later on another thread: the learner process's background evaluation;
+  /// it then calls only evaluate() and record() there, and seconds() here);
+  /// else seconds() when the evaluation ends.
   CurvePoint evaluate(const common::ScenarioConfig& scenario, common::Policy& policy,
-                      std::int64_t env_steps, std::int64_t updates);
+                      std::int64_t env_steps, std::int64_t updates, double wall_seconds = -1.0);
   /// Appends `point` to curve.csv, logs it (with `extra` appended) and calls
   /// `on_point` if set.
   void record(const CurvePoint& point, const std::string& extra,

@@ -1,6 +1,7 @@
 #include "common/dds/service_config.h"
 
 #include "common/dds/topics.h"
+#include "common/util/config_error.h"
 
 namespace mact::common::dds {
 
@@ -24,6 +25,25 @@ void ServiceConfig::validate() const {
   require_cpu_list(c, "update_helper_cpus", update_helper_cpus);
 }
 
+const char* to_string(BackgroundEvaluation mode) {
+  switch (mode) {
+    case BackgroundEvaluation::kOff:
+      return "off";
+    case BackgroundEvaluation::kNormal:
+      return "normal";
+    case BackgroundEvaluation::kIdle:
+      return "idle";
+  }
+  return "?";
+}
+
+BackgroundEvaluation parse_background_evaluation(const std::string& text, const std::string& field) {
+  if (text == "off") return BackgroundEvaluation::kOff;
+  if (text == "normal") return BackgroundEvaluation::kNormal;
+  if (text == "idle") return BackgroundEvaluation::kIdle;
+  throw ConfigError(field + " = '" + text + "': must be 'idle', 'normal' or 'off'");
+}
+
 void mark_trainer_keys(FieldReader& root) {
   for (const char* key : {"algorithm", "scenario", "train_arrival_mode", "seed", "env_steps", "num_arenas",
                           "warmup_env_steps", "updates_per_env_step", "learning_starts", "eval_every",
@@ -44,6 +64,9 @@ ServiceConfig read_service_config(FieldReader& parent) {
   r.read("policy_every", config.policy_every);
   r.read("checkpoint_every", config.checkpoint_every);
   r.read("checkpoint_buffer", config.checkpoint_buffer);
+  std::string background = to_string(config.background_evaluation);
+  r.read("background_evaluation", background);
+  config.background_evaluation = parse_background_evaluation(background, r.context() + ".background_evaluation");
   r.read("max_policy_lag", config.max_policy_lag);
   r.read("rate_error_buffer", config.rate_error_buffer);
   r.read("staging_high_water", config.staging_high_water);

@@ -12,6 +12,17 @@
 
 namespace mact::common::dds {
 
+/// Where the learner process evaluates (service.background_evaluation).
+enum class BackgroundEvaluation {
+  kOff,     ///< in its loop: updates and actors wait for the evaluation
+  kNormal,  ///< on a thread of its own at normal priority, beside the updates
+  kIdle,    ///< on a thread of its own under SCHED_IDLE (Linux), beside the updates
+};
+
+const char* to_string(BackgroundEvaluation mode);
+/// "idle", "normal" or "off"; else ConfigError naming `field`.
+BackgroundEvaluation parse_background_evaluation(const std::string& text, const std::string& field);
+
 struct ServiceConfig {
   std::uint32_t domain = 0;            ///< DDS domain id, 0..232
   std::string topic_prefix = "mact/";  ///< topic names are <prefix><name>
@@ -22,6 +33,10 @@ struct ServiceConfig {
   int policy_every = 50;               ///< learner: updates between policy publications, >= 1
   int checkpoint_every = 20000;        ///< learner: updates between checkpoints, >= 1
   bool checkpoint_buffer = true;       ///< learner: checkpoints hold the replay buffer
+  /// learner: evaluations (curve and validation episodes) on a copy of the
+  /// policy on a thread of their own while the updates go on (`idle`, the
+  /// default: under SCHED_IDLE; `normal`), or in the learner's loop (`off`).
+  BackgroundEvaluation background_evaluation = BackgroundEvaluation::kIdle;
   /// learner: chunks more versions behind the newest are dropped (absent: no limit).
   std::optional<std::uint64_t> max_policy_lag;
   /// learner: drift of updates from the target ratio tolerated, in updates, >= 1.

@@ -15,6 +15,9 @@ mact_add_test(NAME learner_ppo_learns_test SOURCES ppo_learns_test.cpp
 mact_add_test(NAME learner_core_test SOURCES learner_core_test.cpp LIBS mact::learner LABEL unit TIMEOUT 120)
 mact_add_test(NAME learner_rate_limiter_test SOURCES rate_limiter_test.cpp LIBS mact::learner_service
   LABEL unit TIMEOUT 60)
+# The learner's background evaluation thread: one job at a time, in order, errors rethrown (unit)
+mact_add_test(NAME learner_background_job_test SOURCES background_job_test.cpp LIBS mact::learner_service
+  LABEL unit TIMEOUT 60)
 # When the learner writes its stats: periodic samples and the update-count samples between them (unit)
 mact_add_test(NAME learner_stats_clock_test SOURCES stats_clock_test.cpp LIBS mact::learner_service
   LABEL unit TIMEOUT 60)

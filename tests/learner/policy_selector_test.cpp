@@ -231,6 +231,52 @@ TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
   EXPECT_TRUE(std::filesystem::exists(dir.file("checkpoint_best.bin")));
 }
 
+// The learner process's background evaluation: a snapshot's SAC state file
+// becomes checkpoint_best.bin when chosen and is removed when not.
+TEST(PolicySelector, ASnapshotsStateFileIsKeptWhenChosenAndRemovedWhenNot) {
+  process::testing::ScratchDir dir("mact_policy_selector_test");
+  const common::ScenarioConfig scenario = common::load_scenario_config("deploy/configs/scenario_5.yaml");
+  common::ApfPolicy apf(scenario);
+  PolicySelectionConfig config = on();
+  config.validation_episodes = 6;
+  PolicySelector selector(config, dir.path().string());
+  const Sac sac(4, 2, SacConfig{}, 1);
+  const std::string state = dir.file(".candidate_0.bin");
+  sac.save_checkpoint(state);
+  const std::string state_text = file_text(state);
+  const common::GaussianPolicy snapshot = make_policy(3);
+  const SelectionCandidate first = selector.consider_snapshot(scenario, apf, snapshot, state, 7000, 3500);
+  const common::EvaluationSummary expected = common::evaluate(scenario, apf, common::validation_seeds(6)).summary;
+  EXPECT_EQ(first.episodes, 6);
+  EXPECT_EQ(first.env_steps, 7000);
+  EXPECT_EQ(first.success_rate, expected.success_rate);
+  EXPECT_TRUE(first.best);
+  EXPECT_FALSE(std::filesystem::exists(state));
+  EXPECT_EQ(file_text(dir.file("checkpoint_best.bin")), state_text);
+  EXPECT_EQ(file_text(dir.file("policy_best.bin")), saved(snapshot, dir.file("p.bin")));
+
+  // A candidate far below the first (a policy that never moves: 0% success) is not chosen.
+  const Sac other(4, 2, SacConfig{}, 2);
+  const std::string state_2 = dir.file(".candidate_1.bin");
+  other.save_checkpoint(state_2);
+  ASSERT_NE(file_text(state_2), state_text);
+  common::ScenarioConfig blocked = scenario;
+  blocked.episode.max_steps = 1;  // no robot arrives in one step
+  const SelectionCandidate second = selector.consider_snapshot(blocked, apf, make_policy(4), state_2, 8000, 4000);
+  EXPECT_EQ(second.success_rate, 0.0);
+  EXPECT_FALSE(second.best);
+  EXPECT_FALSE(std::filesystem::exists(state_2));
+  EXPECT_EQ(file_text(dir.file("checkpoint_best.bin")), state_text);
+  EXPECT_EQ(lines_of(dir.file("selection.csv")).size(), 3u);  // the header and two rows
+
+  // Off: the state file is removed, nothing chosen.
+  PolicySelector off(PolicySelectionConfig{}, dir.path().string() + "/off_dir_unused");
+  const std::string state_3 = dir.file(".candidate_2.bin");
+  other.save_checkpoint(state_3);
+  EXPECT_EQ(off.consider_snapshot(scenario, apf, snapshot, state_3, 1, 1).episodes, 0);
+  EXPECT_FALSE(std::filesystem::exists(state_3));
+}
+
 // Through the in-process trainer on a tiny run: one candidate per evaluation,
 // policy.bin is the best row's policy (re-evaluated, the same numbers) and
 // policy_last.bin the checkpoint's policy.

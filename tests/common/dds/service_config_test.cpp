@@ -68,5 +68,15 @@ TEST(ServiceConfigTest, TheUpdateCountSamplesAreOffByDefaultAndAreReadAndChecked
   EXPECT_NE(error_of("service: {update_count_period: .nan}").find("update_count_period"), std::string::npos);
 }
 
+TEST(ServiceConfigTest, EvaluationsRunBesideTheUpdatesAtIdlePriorityByDefault) {
+  EXPECT_EQ(read("{}").background_evaluation, BackgroundEvaluation::kIdle);
+  EXPECT_EQ(read("service: {background_evaluation: normal}").background_evaluation, BackgroundEvaluation::kNormal);
+  EXPECT_EQ(read("service: {background_evaluation: off}").background_evaluation, BackgroundEvaluation::kOff);
+  EXPECT_EQ(read("service: {background_evaluation: idle}").background_evaluation, BackgroundEvaluation::kIdle);
+  const std::string error = error_of("service: {background_evaluation: later}");
+  EXPECT_NE(error.find("service.background_evaluation = 'later'"), std::string::npos) << error;
+  EXPECT_NE(error.find("'idle', 'normal' or 'off'"), std::string::npos) << error;
+}
+
 }  // namespace
 }  // namespace mact::common::dds
