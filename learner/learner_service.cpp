@@ -61,7 +61,11 @@ class LagWindow {
 };
 
 constexpr char kLearnerMagic[8] = "MACTLRN";
-constexpr std::uint32_t kLearnerFormatVersion = 1;
+// 2: the networks and the buffer after the state block are checksummed by
+// 8-byte words (common::ChecksumKind::kWords): the byte loop over a full
+// buffer cost ~0.45 s of every checkpoint, the actors paused. Version 1
+// files are refused by name (a resume file, not a shipped result).
+constexpr std::uint32_t kLearnerFormatVersion = 2;
 
 // What a service checkpoint holds besides SAC (and the buffer).
 struct LearnerState {
@@ -92,6 +96,7 @@ void save_service_checkpoint(const std::string& path, const LearnerState& state,
     w.i64(state.checkpoints);
     w.u32(with_buffer ? 1 : 0);
     w.checksum();
+    w.set_checksum_kind(common::ChecksumKind::kWords);
     core.sac().write_checkpoint(w);
     if (with_buffer) core.buffer().write(w);
   });
@@ -120,6 +125,7 @@ LearnerState load_service_checkpoint(const std::string& path, LearnerCore& core)
   if (!(std::isfinite(s.beta) && s.beta >= 0.0f && s.beta <= 1.0f)) r.fail("beta", "not in [0, 1]");
   if (with_buffer > 1) r.fail("with_buffer", "not 0 or 1");
   r.checksum("state_checksum");
+  r.set_checksum_kind(common::ChecksumKind::kWords);
   core.sac().read_checkpoint(r);
   if (with_buffer == 1) core.buffer().read(r);
   r.expect_end();

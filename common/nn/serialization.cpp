@@ -26,12 +26,28 @@ std::uint64_t fnv1a(std::uint64_t hash, const void* data, std::size_t size) {
   return hash;
 }
 
+std::uint64_t fnv1a_words(std::uint64_t hash, const void* data, std::size_t size) {
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::size_t i = 0;
+  for (; i + sizeof(std::uint64_t) <= size; i += sizeof(std::uint64_t)) {
+    std::uint64_t word = 0;
+    std::memcpy(&word, bytes + i, sizeof word);
+    hash ^= word;
+    hash *= 0x100000001b3ULL;
+  }
+  return fnv1a(hash, bytes + i, size - i);
+}
+
+std::uint64_t checksum_of(ChecksumKind kind, std::uint64_t hash, const void* data, std::size_t size) {
+  return kind == ChecksumKind::kWords ? fnv1a_words(hash, data, size) : fnv1a(hash, data, size);
+}
+
 constexpr std::uint64_t kFnvOffset = 0xcbf29ce484222325ULL;
 
 }  // namespace
 
 void BinaryWriter::bytes(const void* data, std::size_t size) {
-  hash_ = fnv1a(hash_, data, size);
+  hash_ = checksum_of(kind_, hash_, data, size);
   out_.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
 }
 
@@ -58,7 +74,7 @@ void BinaryReader::fail(const std::string& field, const std::string& problem) co
 void BinaryReader::bytes(void* data, std::size_t size, const char* field) {
   in_.read(static_cast<char*>(data), static_cast<std::streamsize>(size));
   if (static_cast<std::size_t>(in_.gcount()) != size) fail(field, "file is truncated");
-  hash_ = fnv1a(hash_, data, size);
+  hash_ = checksum_of(kind_, hash_, data, size);
 }
 
 std::uint32_t BinaryReader::u32(const char* field) {

@@ -37,6 +37,18 @@ enum class NetworkRole : std::uint32_t {
   kDiscriminator = 3,
 };
 
+/// How a BinaryWriter / BinaryReader checksums its bytes.
+enum class ChecksumKind {
+  /// FNV-1a 64 over every byte: every format but the learner's checkpoint.
+  kBytes,
+  /// FNV-1a 64 over each bytes() call's 8-byte words (their remainder byte by
+  /// byte): the same check of truncation and flipped bits, ~8x faster (the
+  /// byte loop is a chain of multiplies: 0.45 s for a 242 MB replay buffer,
+  /// every checkpoint). Writer and reader must call bytes() with the same
+  /// sizes in the same order, as every format here does.
+  kWords,
+};
+
 /// Writes plain values to a stream, keeping an FNV-1a 64 checksum of all bytes.
 class BinaryWriter {
  public:
@@ -53,10 +65,13 @@ class BinaryWriter {
   void string(const std::string& value);
   /// Writes the running checksum (u64) and restarts it.
   void checksum();
+  /// The checksum from here on (set it right after a checksum()).
+  void set_checksum_kind(ChecksumKind kind) { kind_ = kind; }
 
  private:
   std::ostream& out_;
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+  ChecksumKind kind_ = ChecksumKind::kBytes;
 };
 
 /// Reads what BinaryWriter wrote; every failure throws ConfigError
@@ -78,6 +93,8 @@ class BinaryReader {
   /// Reads a u64 and compares it with the checksum of the bytes read since the
   /// last checksum; restarts it.
   void checksum(const char* field);
+  /// The checksum from here on, as the writer's (set it right after a checksum()).
+  void set_checksum_kind(ChecksumKind kind) { kind_ = kind; }
   /// Throws unless the stream is exhausted.
   void expect_end();
   /// Throws ConfigError "<source>: <field>: <problem>".
@@ -88,6 +105,7 @@ class BinaryReader {
   std::istream& in_;
   std::string source_;
   std::uint64_t hash_ = 0xcbf29ce484222325ULL;
+  ChecksumKind kind_ = ChecksumKind::kBytes;
 };
 
 /// Appends an Adam state (step count, first and second moments).

@@ -163,22 +163,27 @@ BENCHMARK(BM_AddChunk);
 
 // Checkpoint round trip of a full, wrapped 100k-record buffer through memory:
 // write() then read() into a second buffer (bytes/s counts the stream once).
+// Arg: the checksum, 0 = FNV-1a over bytes, 1 = over 8-byte words (the
+// learner's checkpoint since format 2).
 void BM_WriteRead(benchmark::State& state) {
   const common::ContinuousTransitionBuffer& buffer = filled_buffer(100'000);
   common::ContinuousTransitionBuffer restored(buffer.config());
+  const common::ChecksumKind kind = state.range(0) == 1 ? common::ChecksumKind::kWords : common::ChecksumKind::kBytes;
   std::size_t stream_bytes = 0;
   for (auto _ : state) {
     std::stringstream stream(std::ios::in | std::ios::out | std::ios::binary);
     common::BinaryWriter writer(stream);
+    writer.set_checksum_kind(kind);
     buffer.write(writer);
     stream_bytes = static_cast<std::size_t>(stream.tellp());
     common::BinaryReader reader(stream, "bench");
+    reader.set_checksum_kind(kind);
     restored.read(reader);
   }
   state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(stream_bytes));
   state.counters["MB_stream"] = static_cast<double>(stream_bytes) / 1e6;
 }
-BENCHMARK(BM_WriteRead)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteRead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace mact::learner

@@ -108,6 +108,11 @@ TEST(BackgroundJob, IdlePriorityRunsTheJobUnderSchedIdle) {
   idle.wait();
   EXPECT_EQ(policy, SCHED_IDLE);
 
+  // Not idle: the thread keeps the caller's policy (SCHED_IDLE itself when the
+  // test runs under `chrt -i 0`).
+  int own = -1;
+  sched_param own_param{};
+  pthread_getschedparam(pthread_self(), &own, &own_param);
   BackgroundJob normal;
   EXPECT_FALSE(normal.idle());
   normal.run([&] {
@@ -115,7 +120,7 @@ TEST(BackgroundJob, IdlePriorityRunsTheJobUnderSchedIdle) {
     pthread_getschedparam(pthread_self(), &policy, &param);
   });
   normal.wait();
-  EXPECT_NE(policy, SCHED_IDLE);
+  EXPECT_EQ(policy, own);
 }
 #endif
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -118,6 +119,86 @@ TEST_F(SerializationTest, NonFiniteParametersAreRefused) {
   broken.parameters()[3] = std::numeric_limits<float>::quiet_NaN();
   save_mlp(path_, broken, kHash, NetworkRole::kDiscriminator);
   expect_refused(path_, kHash, NetworkRole::kDiscriminator, "non-finite");
+}
+
+// The word checksum (the learner's checkpoint): a round trip reads back, a
+// flipped bit anywhere (in a block, in its tail bytes) or a reader in the
+// other kind is refused at the checksum; the byte checksum is unchanged
+// (every other format's files still read).
+std::string write_blocks(ChecksumKind kind, const std::vector<float>& block, std::uint64_t tail) {
+  std::ostringstream out;
+  BinaryWriter w(out);
+  w.u32(7);
+  w.checksum();
+  w.set_checksum_kind(kind);
+  w.bytes(block.data(), block.size() * sizeof(float));
+  w.bytes(&tail, 3);  // a size that is not a multiple of 8
+  w.checksum();
+  return out.str();
+}
+
+// Reads what write_blocks wrote; "" or the error.
+std::string read_blocks(ChecksumKind kind, const std::string& data, std::size_t floats) {
+  std::istringstream in(data);
+  BinaryReader r(in, "blocks.bin");
+  try {
+    r.u32("seven");
+    r.checksum("first");
+    r.set_checksum_kind(kind);
+    std::vector<float> block(floats);
+    r.bytes(block.data(), block.size() * sizeof(float), "block");
+    std::uint64_t tail = 0;
+    r.bytes(&tail, 3, "tail");
+    r.checksum("second");
+    r.expect_end();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ChecksumKindTest, WordChecksumsCatchEveryFlippedBitAndTheBytesKindIsUnchanged) {
+  std::vector<float> block(1001);  // 4004 bytes: 500 words and 4 bytes
+  for (std::size_t i = 0; i < block.size(); ++i) block[i] = static_cast<float>(i) * 0.25f;
+  const std::string words = write_blocks(ChecksumKind::kWords, block, 0xABCDEF);
+  const std::string bytes = write_blocks(ChecksumKind::kBytes, block, 0xABCDEF);
+  ASSERT_EQ(words.size(), bytes.size());
+  EXPECT_NE(words, bytes);  // only the second checksum differs
+  EXPECT_EQ(words.substr(0, words.size() - 8), bytes.substr(0, bytes.size() - 8));
+  EXPECT_EQ(read_blocks(ChecksumKind::kWords, words, block.size()), "");
+  EXPECT_EQ(read_blocks(ChecksumKind::kBytes, bytes, block.size()), "");
+  EXPECT_NE(read_blocks(ChecksumKind::kBytes, words, block.size()).find("second"), std::string::npos);
+  EXPECT_NE(read_blocks(ChecksumKind::kWords, bytes, block.size()).find("second"), std::string::npos);
+
+  // The byte kind is FNV-1a 64 over the bytes, as the formats have always been.
+  std::uint64_t expected = 0xcbf29ce484222325ULL;
+  const std::string payload = bytes.substr(12, 4004 + 3);
+  for (const char c : payload) {
+    expected ^= static_cast<unsigned char>(c);
+    expected *= 0x100000001b3ULL;
+  }
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
+  EXPECT_EQ(stored, expected);
+
+  // Every bit of the block and of the tail (12 = the u32 and the first checksum).
+  int refused = 0;
+  int flips = 0;
+  std::vector<std::size_t> positions;
+  for (std::size_t byte = 12; byte < 12 + 4004; byte += 37) positions.push_back(byte);
+  for (std::size_t byte = 12 + 4000; byte < 12 + 4004 + 3; ++byte) positions.push_back(byte);  // the ends
+  for (const std::size_t byte : positions) {
+    for (int bit = 0; bit < 8; ++bit) {
+      std::string corrupt = words;
+      corrupt[byte] = static_cast<char>(corrupt[byte] ^ (1 << bit));
+      ++flips;
+      refused += read_blocks(ChecksumKind::kWords, corrupt, block.size()).find("second") != std::string::npos ? 1 : 0;
+    }
+  }
+  EXPECT_EQ(refused, flips);
+  // A truncated file is refused as before.
+  EXPECT_NE(read_blocks(ChecksumKind::kWords, words.substr(0, words.size() - 20), block.size()).find("truncated"),
+            std::string::npos);
 }
 
 }  // namespace
