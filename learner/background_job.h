@@ -1,10 +1,10 @@
 #pragma once
 /// One job at a time on a thread of its own: the learner process evaluates a
 /// snapshot of its policy here while its updates go on (service.
-/// background_evaluation; docs/CLUSTER.md, "Evaluation"). An evaluation in
-/// the learner's loop stopped every update, and so every actor, for its 70
-/// episodes (~0.5 s every 10,000 env steps, ~5% of a cluster run: docs/
-/// RESULTS.md section 33) while a core stood idle.
+/// background_evaluation; docs/CLUSTER.md, "The `service:` block"). An
+/// evaluation in the learner's loop stopped every update, and so every
+/// clocked actor, for its 70 episodes (~0.5 s every 10,000 env steps) while
+/// a core stood idle (docs/RESULTS.md section 33).
 ///
 /// run() hands a job over and returns; a job handed over while the previous
 /// one still runs waits for it first, so jobs run one after another in the

@@ -15,8 +15,9 @@ domain: 0
 # runs on the CPUs beside the learner's), the discriminator at normal
 # priority: under SCHED_IDLE it fell ~2,000 steps behind the clocked learner
 # (RESULTS 32), where free-running actors left it enough idle CPU (RESULTS
-# 26). 1.17-1.28x one process's wall-clock (docs/BENCHMARKS.md, "Learner
-# updates/s"); free-running with the discriminator idle, 1.46x:
+# 26). 1.17-1.33x one process's wall-clock, 1.26x on the mean of RESULTS
+# 33 (docs/BENCHMARKS.md, "Learner updates/s"); free-running with the
+# discriminator idle, 1.46x:
 # experiments/cluster_10_free_running.yaml. The one-thread timing:
 # experiments/cluster_10_one_update_thread.yaml.
 learner: {config: deploy/configs/train_10_cluster.yaml}
