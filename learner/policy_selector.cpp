@@ -96,15 +96,20 @@ PolicySelector::PolicySelector(const PolicySelectionConfig& config, const std::s
 
 SelectionCandidate PolicySelector::consider(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
                                             const Sac& sac, std::int64_t env_steps, std::int64_t updates) {
-  SelectionCandidate c;
-  if (!enabled()) return c;
+  if (!enabled()) return SelectionCandidate{};
+  return offer(evaluated(scenario, eval_policy, env_steps, updates), sac.policy(), &sac);
+}
+
+SelectionCandidate PolicySelector::evaluated(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
+                                             std::int64_t env_steps, std::int64_t updates) const {
   const common::EvaluationResult eval = common::evaluate(scenario, eval_policy, seeds_);
+  SelectionCandidate c;
   c.env_steps = env_steps;
   c.updates = updates;
   c.episodes = eval.summary.episodes;
   c.success_rate = eval.summary.success_rate;
   c.danger_rate = eval.summary.danger_rate;
-  return offer(c, sac.policy(), &sac);
+  return c;
 }
 
 SelectionCandidate PolicySelector::consider_snapshot(const common::ScenarioConfig& scenario,
@@ -114,13 +119,8 @@ SelectionCandidate PolicySelector::consider_snapshot(const common::ScenarioConfi
                                                      std::int64_t updates) {
   SelectionCandidate c;
   if (enabled()) {
-    const common::EvaluationResult eval = common::evaluate(scenario, eval_policy, seeds_);
-    c.env_steps = env_steps;
-    c.updates = updates;
-    c.episodes = eval.summary.episodes;
-    c.success_rate = eval.summary.success_rate;
-    c.danger_rate = eval.summary.danger_rate;
-    c = offer_to(c, policy, [&](const std::string& path) { fs::rename(sac_state, path); });
+    c = offer_to(evaluated(scenario, eval_policy, env_steps, updates), policy,
+                 [&](const std::string& path) { fs::rename(sac_state, path); });
   }
   std::error_code ignored;
   fs::remove(sac_state, ignored);  // not chosen (a chosen one was renamed away)

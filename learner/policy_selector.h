@@ -126,6 +126,9 @@ class PolicySelector {
   static bool ranks_above(const SelectionCandidate& a, const SelectionCandidate& b);
 
  private:
+  /// The candidate of `eval_policy` on the validation seeds (not yet scored).
+  SelectionCandidate evaluated(const common::ScenarioConfig& scenario, common::Policy& eval_policy,
+                               std::int64_t env_steps, std::int64_t updates) const;
   SelectionCandidate scored(SelectionCandidate c) const;
   /// offer(), with the chosen candidate's SAC state written by `save_state(path)` (or none).
   SelectionCandidate offer_to(SelectionCandidate candidate, const common::GaussianPolicy& policy,

@@ -209,13 +209,22 @@ TEST(PolicySelector, OffThePolicyBinIsTheLastPolicy) {
   EXPECT_FALSE(std::filesystem::exists(out + "/selection.csv"));
 }
 
-TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
-  process::testing::ScratchDir dir("mact_policy_selector_test");
+// APF on 6 validation episodes of the 5-agent scenario, into a scratch folder.
+struct ApfOnSixEpisodes {
+  static PolicySelectionConfig six() {
+    PolicySelectionConfig config = on();
+    config.validation_episodes = 6;
+    return config;
+  }
+  process::testing::ScratchDir dir{"mact_policy_selector_test"};
   const common::ScenarioConfig scenario = common::load_scenario_config("deploy/configs/scenario_5.yaml");
-  common::ApfPolicy apf(scenario);
-  PolicySelectionConfig config = on();
-  config.validation_episodes = 6;
-  PolicySelector selector(config, dir.path().string());
+  common::ApfPolicy apf{scenario};
+  PolicySelector selector{six(), dir.path().string()};
+};
+
+TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
+  ApfOnSixEpisodes f;
+  auto& [dir, scenario, apf, selector] = f;
   const Sac sac(4, 2, SacConfig{}, 1);
   const SelectionCandidate c = selector.consider(scenario, apf, sac, 7000, 3500);
   const common::EvaluationSummary expected =
@@ -234,12 +243,8 @@ TEST(PolicySelector, ConsiderRunsThePolicyOnTheValidationSeeds) {
 // The learner process's background evaluation: a snapshot's SAC state file
 // becomes checkpoint_best.bin when chosen and is removed when not.
 TEST(PolicySelector, ASnapshotsStateFileIsKeptWhenChosenAndRemovedWhenNot) {
-  process::testing::ScratchDir dir("mact_policy_selector_test");
-  const common::ScenarioConfig scenario = common::load_scenario_config("deploy/configs/scenario_5.yaml");
-  common::ApfPolicy apf(scenario);
-  PolicySelectionConfig config = on();
-  config.validation_episodes = 6;
-  PolicySelector selector(config, dir.path().string());
+  ApfOnSixEpisodes f;
+  auto& [dir, scenario, apf, selector] = f;
   const Sac sac(4, 2, SacConfig{}, 1);
   const std::string state = dir.file(".candidate_0.bin");
   sac.save_checkpoint(state);
