@@ -63,7 +63,7 @@ class LagWindow {
 constexpr char kLearnerMagic[8] = "MACTLRN";
 // 2: the networks and the buffer after the state block are checksummed by
 // 8-byte words (common::ChecksumKind::kWords): the byte loop over a full
-// buffer cost ~0.45 s of every checkpoint, the actors paused. Version 1
+// buffer cost ~0.3 s of every checkpoint, the actors paused. Version 1
 // files are refused by name (a resume file, not a shipped result).
 constexpr std::uint32_t kLearnerFormatVersion = 2;
 

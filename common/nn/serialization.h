@@ -42,10 +42,11 @@ enum class ChecksumKind {
   /// FNV-1a 64 over every byte: every format but the learner's checkpoint.
   kBytes,
   /// FNV-1a 64 over each bytes() call's 8-byte words (their remainder byte by
-  /// byte): the same check of truncation and flipped bits, ~8x faster (the
-  /// byte loop is a chain of multiplies: 0.45 s for a 242 MB replay buffer,
-  /// every checkpoint). Writer and reader must call bytes() with the same
-  /// sizes in the same order, as every format here does.
+  /// byte): the same check of truncation and flipped bits with one multiply
+  /// per 8 bytes instead of per byte (the byte loop is a chain of
+  /// multiplies: ~0.3 s for a 242 MB replay buffer, every checkpoint;
+  /// buffer_bench's BM_WriteRead/1 against /0). Writer and reader must call
+  /// bytes() with the same sizes in the same order, as every format here does.
   kWords,
 };
 
