@@ -209,7 +209,6 @@ void LearnerService::run() {
 
   TrainingRun run(config_.output_dir, config_.eval_episodes, config_.seed, 1, config_.progress_seconds, resume);
   run.start_counts(state.env_steps, core.updates());
-  common::GaussianMeanPolicy eval_policy(core.sac().policy(), to_string(config_.algorithm));
   PolicySelector selector(config_.select_policy, config_.output_dir, resume);
 
   dds::Participant participant(sc.domain);
@@ -257,12 +256,12 @@ void LearnerService::run() {
     ++counters_.checkpoints_written;
   };
   std::int64_t last_eval_env_steps = -1;
-  // Background (service.background_evaluation): the evaluation and the
-  // validation episodes run on a copy of the policy on the job's thread
-  // while the updates go on; the SAC state of the moment goes to a file the
-  // selector keeps as checkpoint_best.bin if it chooses the candidate.
-  // Declared after run and selector, which its jobs use: it is destroyed
-  // (waiting for the job in hand) before them.
+  // The evaluation and the validation episodes run on a copy of the policy;
+  // the SAC state of the moment goes to a file the selector keeps as
+  // checkpoint_best.bin if it chooses the candidate. Beside the updates
+  // (service.background_evaluation) on the job's thread, else here in the
+  // loop. Declared after run and selector, which its jobs use: it is
+  // destroyed (waiting for the job in hand) before them.
   std::optional<BackgroundJob> background;
   if (sc.background_evaluation != dds::BackgroundEvaluation::kOff) {
     background.emplace(sc.background_evaluation == dds::BackgroundEvaluation::kIdle);
@@ -272,9 +271,8 @@ void LearnerService::run() {
                      ? " (SCHED_IDLE was refused: at normal priority)"
                      : "");
   }
-  long evaluations_started = 0;
-  if (background) {
-    // A learner killed during a background evaluation leaves its snapshot's state file.
+  {
+    // A learner killed during an evaluation leaves its snapshot's state file.
     std::error_code ignored;
     for (const auto& entry : std::filesystem::directory_iterator(config_.output_dir, ignored)) {
       const std::string name = entry.path().filename().string();
@@ -289,25 +287,16 @@ void LearnerService::run() {
     const double lag = core.mean_policy_lag();
     const std::int64_t env_steps = state.env_steps;
     const std::int64_t updates = core.updates();
-    if (!background) {
-      CurvePoint p = run.evaluate(config_.scenario, eval_policy, env_steps, updates);
-      p.beta = beta;
-      p.energy = energy;
-      p.alpha = alpha;
-      const SelectionCandidate c = selector.consider(config_.scenario, eval_policy, core.sac(), env_steps, updates);
-      run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", beta, lag, PolicySelector::describe(c)), {});
-      return;
-    }
     auto policy = std::make_shared<const common::GaussianPolicy>(core.sac().policy());
-    const double wall_seconds = run.seconds();
+    // In the loop the point's wall_seconds is when the evaluation ends, as before.
+    const double wall_seconds = background ? run.seconds() : -1.0;
     std::string sac_state;
     if (selector.enabled()) {
-      sac_state = fmt::format("{}/.checkpoint_candidate_{}.bin", config_.output_dir, evaluations_started);
+      sac_state = fmt::format("{}/.checkpoint_candidate_{}.bin", config_.output_dir, env_steps);
       core.sac().save_checkpoint(sac_state);
     }
-    ++evaluations_started;
-    background->run([&run, &selector, scenario = config_.scenario, name = to_string(config_.algorithm), policy,
-                     sac_state, wall_seconds, beta, energy, alpha, lag, env_steps, updates] {
+    auto job = [&run, &selector, scenario = config_.scenario, name = to_string(config_.algorithm), policy,
+                sac_state, wall_seconds, beta, energy, alpha, lag, env_steps, updates] {
       common::GaussianMeanPolicy snapshot(*policy, name);
       CurvePoint p = run.evaluate(scenario, snapshot, env_steps, updates, wall_seconds);
       p.beta = beta;
@@ -316,7 +305,12 @@ void LearnerService::run() {
       SelectionCandidate c;
       if (!sac_state.empty()) c = selector.consider_snapshot(scenario, snapshot, *policy, sac_state, env_steps, updates);
       run.record(p, fmt::format("beta {:.3f}  lag {:.1f}{}", beta, lag, PolicySelector::describe(c)), {});
-    });
+    };
+    if (background) {
+      background->run(std::move(job));
+    } else {
+      job();
+    }
   };
   // periodic: the stats_period sample, which also starts a new window;
   // otherwise an extra sample (the actors' pause flag changed), with
