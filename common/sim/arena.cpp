@@ -280,6 +280,7 @@ struct Arena::Impl {
           k.v = k.omega = k.vx = k.vy = 0.0;
           if (config.episode.arrival_terminal) {
             result.terminal[i] = 1;
+            result.reward[i] += static_cast<float>(config.reward.terminal_arrival_bonus);
           } else {
             result.truncated[i] = 1;
           }

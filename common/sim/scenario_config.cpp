@@ -223,6 +223,7 @@ void ScenarioConfig::validate() const {
   require_in_range("reward", "proximity_margin", reward.proximity_margin, 0.0, 10.0);
   require(reward.c_proximity == 0.0 || reward.proximity_margin > 0.0, "reward", "proximity_margin",
           reward.proximity_margin, "> 0 when reward.c_proximity is not 0");
+  require_in_range("reward", "terminal_arrival_bonus", reward.terminal_arrival_bonus, 0.0, 1e6);
   // Observation.
   require_positive("observation", "perception_range", observation.perception_range);
   require_int_in_range("observation", "max_neighbours", observation.max_neighbours, 0, 32);
@@ -405,6 +406,7 @@ ScenarioConfig scenario_config_from_yaml(const YAML::Node& node, const std::stri
   reward.read("c_proximity", config.reward.c_proximity);
   reward.read("proximity_margin", config.reward.proximity_margin);
   reward.read("proximity_obstacles", config.reward.proximity_obstacles);
+  reward.read("terminal_arrival_bonus", config.reward.terminal_arrival_bonus);
   reward.finish();
 
   FieldReader observation = root.child("observation");

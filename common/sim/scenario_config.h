@@ -208,6 +208,14 @@ struct RewardConfig {
   /// Whether the proximity cost also counts the obstacles (true, the default)
   /// or only the other agents (false). Danger and collisions count both either way.
   bool proximity_obstacles = true;
+  /// Not in the paper (0 = off, the default): added to the reward of a
+  /// terminal arrival step (stop mode with episode.arrival_terminal), >= 0.
+  /// r_arrival * gamma / (1 - gamma) makes arriving worth what continue mode
+  /// pays for staying inside the radius (4.95 at gamma 0.99 and r_arrival
+  /// 0.05), so stop-mode training (arrived robots parked as static obstacles,
+  /// as in evaluation) gives the goal its value instead of the 0.05 that
+  /// let the policy hover short of it (docs/RESULTS.md section 1).
+  double terminal_arrival_bonus = 0.0;
 };
 
 struct ObservationConfig {

@@ -60,6 +60,8 @@ reward:                     # r = w_goal*(d_prev - d) + r_arrival + c_collision 
                             # the sum over agents/obstacles of clamp((danger distance + margin - d) / margin, 0, 1)
   proximity_margin: 0.0     # m; width of that band outside the danger distances (> 0 when c_proximity is set)
   proximity_obstacles: true # the proximity cost counts obstacles too (false: other agents only)
+  terminal_arrival_bonus: 0.0  # not in the paper: added on a terminal arrival step (stop mode, arrival_terminal);
+                            # r_arrival*gamma/(1-gamma) = 4.95 gives arriving continue mode's value
 
 observation:                # hashed into the observation spec
   perception_range: 0.4     # m; farther neighbours/obstacles are not observed

@@ -7,6 +7,7 @@
 #include <cstring>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "common/sim/arena_batch.h"
@@ -284,6 +285,52 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
     EXPECT_EQ(arena.last_step().arrived[0], 1);
   }
   EXPECT_EQ(arena.metrics().agents[0].steps_to_arrival, arrival_step);
+}
+
+// The reward of agent 0's arrival step beyond its progress and collision
+// terms, agent 0 driving to its goal alone (agent 1 stays put); and whether
+// that step was terminal.
+std::pair<double, bool> arrival_step_extra(const ScenarioConfig& config) {
+  Arena arena(config);
+  arena.reset(1);
+  const Vec2 g = arena.goal(0);
+  const auto goal_distance = [&] {
+    const AgentKinematics& k = arena.agent_kinematics(0);
+    return std::hypot(k.x - g.x, k.y - g.y);
+  };
+  while (!arena.done()) {
+    std::vector<float> a = go_to_goal_actions(arena);
+    a[2] = a[3] = 0.0F;
+    const double before = goal_distance();
+    arena.step(a.data());
+    const StepResult& r = arena.last_step();
+    if (r.arrived[0]) {
+      return {r.reward[0] - config.reward.w_goal * (before - goal_distance()) -
+                  config.reward.c_collision * r.collisions[0],
+              r.terminal[0] != 0};
+    }
+  }
+  return {0.0, false};
+}
+
+TEST(ArenaTest, TerminalArrivalBonusIsPaidOnlyOnATerminalArrival) {
+  ScenarioConfig config;
+  config.agents.num_agents = 2;
+  config.arena.obstacles.clear();
+  config.starts.jitter = false;
+  config.reward.terminal_arrival_bonus = 4.95;
+  const auto [terminal_extra, terminal] = arrival_step_extra(config);
+  EXPECT_TRUE(terminal);
+  EXPECT_NEAR(terminal_extra, 0.05 + 4.95, 1e-5);  // r_arrival + the bonus
+  config.episode.arrival_terminal = false;         // stop mode, arrival a truncation: no bonus
+  const auto [truncated_extra, truncated_terminal] = arrival_step_extra(config);
+  EXPECT_FALSE(truncated_terminal);
+  EXPECT_NEAR(truncated_extra, 0.05, 1e-5);
+  config.episode.arrival_mode = ArrivalMode::kContinue;  // continue mode: r_arrival every step inside, no bonus
+  config.episode.arrival_terminal = true;
+  const auto [continue_extra, continue_terminal] = arrival_step_extra(config);
+  EXPECT_FALSE(continue_terminal);
+  EXPECT_NEAR(continue_extra, 0.05, 1e-5);
 }
 
 TEST(ArenaTest, StoppedAgentIsNotPushedAway) {

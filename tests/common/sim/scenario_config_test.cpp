@@ -118,6 +118,9 @@ TEST(ScenarioConfigTest, OtherFieldsAreChecked) {
   c.reward.c_proximity = 0.2;
   EXPECT_NE(error_of(c).find("reward.c_proximity = 0.2"), std::string::npos);
   c = ScenarioConfig{};
+  c.reward.terminal_arrival_bonus = -1.0;
+  EXPECT_NE(error_of(c).find("reward.terminal_arrival_bonus = -1"), std::string::npos);
+  c = ScenarioConfig{};
   c.observation.max_neighbours = 33;
   EXPECT_NE(error_of(c).find("observation.max_neighbours = 33"), std::string::npos);
   c = ScenarioConfig{};
