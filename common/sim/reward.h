@@ -26,6 +26,8 @@ struct RewardInput {
 ///     + c_proximity*proximity (the last term is not in the paper; 0 by default).
 /// The arrival term is paid on every step that ends inside the radius; in stop
 /// mode an agent has no step after its arrival step, so it is paid once.
+/// reward.terminal_arrival_bonus is not here: the arena adds it to a terminal
+/// arrival step (stop mode), which this function cannot tell.
 double compute_reward(const RewardConfig& reward, double arrival_radius, const RewardInput& step);
 
 /// Collisions of one agent by what it is in danger with.
