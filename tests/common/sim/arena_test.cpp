@@ -7,7 +7,6 @@
 #include <cstring>
 #include <numbers>
 #include <random>
-#include <utility>
 #include <vector>
 
 #include "common/sim/arena_batch.h"
@@ -237,6 +236,35 @@ TEST(ArenaTest, GoToGoalReachesTheGoalAloneWithin1000Steps) {
   }
 }
 
+// Agent 0 drives to its goal while agent 1 stays put, until agent 0 arrives
+// or the episode ends. `extra`: the arrival step's reward beyond its
+// progress and collision terms; `step`: the step count at arrival (-1: none).
+struct ArrivalStep {
+  double extra = 0.0;
+  int step = -1;
+  bool terminal = false;
+};
+ArrivalStep drive_agent_0_home(Arena& arena, const ScenarioConfig& config) {
+  const Vec2 g = arena.goal(0);
+  const auto goal_distance = [&] {
+    const AgentKinematics& k = arena.agent_kinematics(0);
+    return std::hypot(k.x - g.x, k.y - g.y);
+  };
+  while (!arena.done()) {
+    std::vector<float> a = go_to_goal_actions(arena);
+    a[2] = a[3] = 0.0F;
+    const double before = goal_distance();
+    arena.step(a.data());
+    const StepResult& r = arena.last_step();
+    if (r.arrived[0]) {
+      return {r.reward[0] - config.reward.w_goal * (before - goal_distance()) -
+                  config.reward.c_collision * r.collisions[0],
+              arena.step_count(), r.terminal[0] != 0};
+    }
+  }
+  return {};
+}
+
 TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
   ScenarioConfig config;
   config.agents.num_agents = 2;
@@ -244,28 +272,16 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
   config.starts.jitter = false;
   Arena arena(config);
   arena.reset(1);
-  // Agent 0 drives to its goal, agent 1 stays put.
+  const ArrivalStep arrival = drive_agent_0_home(arena, config);
+  const int arrival_step = arrival.step;
   const Vec2 g = arena.goal(0);
   const auto goal_distance = [&] {
     const AgentKinematics& k = arena.agent_kinematics(0);
     return std::hypot(k.x - g.x, k.y - g.y);
   };
-  int arrival_step = -1;
-  double arrival_bonus = 0.0;  // the arrival step's reward without its progress and collision terms
-  while (!arena.done() && arrival_step < 0) {
-    std::vector<float> a = go_to_goal_actions(arena);
-    a[2] = a[3] = 0.0F;
-    const double before = goal_distance();
-    arena.step(a.data());
-    if (arena.last_step().arrived[0]) {
-      arrival_step = arena.step_count();
-      arrival_bonus = arena.last_step().reward[0] - config.reward.w_goal * (before - goal_distance()) -
-                      config.reward.c_collision * arena.last_step().collisions[0];
-    }
-  }
   ASSERT_GT(arrival_step, 0);
   EXPECT_LT(goal_distance(), config.episode.arrival_radius);
-  EXPECT_NEAR(arrival_bonus, 0.05, 1e-5);  // r_arrival, paid once on the arrival step
+  EXPECT_NEAR(arrival.extra, 0.05, 1e-5);  // r_arrival, paid once on the arrival step
   EXPECT_EQ(arena.last_step().terminal[0], 1);
   EXPECT_EQ(arena.last_step().active_before[0], 1);
   EXPECT_FALSE(arena.agent_active(0));
@@ -287,50 +303,32 @@ TEST(ArenaTest, StopModeArrivalFreezesTheAgent) {
   EXPECT_EQ(arena.metrics().agents[0].steps_to_arrival, arrival_step);
 }
 
-// The reward of agent 0's arrival step beyond its progress and collision
-// terms, agent 0 driving to its goal alone (agent 1 stays put); and whether
-// that step was terminal.
-std::pair<double, bool> arrival_step_extra(const ScenarioConfig& config) {
-  Arena arena(config);
-  arena.reset(1);
-  const Vec2 g = arena.goal(0);
-  const auto goal_distance = [&] {
-    const AgentKinematics& k = arena.agent_kinematics(0);
-    return std::hypot(k.x - g.x, k.y - g.y);
-  };
-  while (!arena.done()) {
-    std::vector<float> a = go_to_goal_actions(arena);
-    a[2] = a[3] = 0.0F;
-    const double before = goal_distance();
-    arena.step(a.data());
-    const StepResult& r = arena.last_step();
-    if (r.arrived[0]) {
-      return {r.reward[0] - config.reward.w_goal * (before - goal_distance()) -
-                  config.reward.c_collision * r.collisions[0],
-              r.terminal[0] != 0};
-    }
-  }
-  return {0.0, false};
-}
-
 TEST(ArenaTest, TerminalArrivalBonusIsPaidOnlyOnATerminalArrival) {
   ScenarioConfig config;
   config.agents.num_agents = 2;
   config.arena.obstacles.clear();
   config.starts.jitter = false;
   config.reward.terminal_arrival_bonus = 4.95;
-  const auto [terminal_extra, terminal] = arrival_step_extra(config);
-  EXPECT_TRUE(terminal);
-  EXPECT_NEAR(terminal_extra, 0.05 + 4.95, 1e-5);  // r_arrival + the bonus
+  const auto arrive = [&] {
+    Arena arena(config);
+    arena.reset(1);
+    return drive_agent_0_home(arena, config);
+  };
+  const ArrivalStep terminal = arrive();
+  ASSERT_GT(terminal.step, 0);
+  EXPECT_TRUE(terminal.terminal);
+  EXPECT_NEAR(terminal.extra, 0.05 + 4.95, 1e-5);  // r_arrival + the bonus
   config.episode.arrival_terminal = false;         // stop mode, arrival a truncation: no bonus
-  const auto [truncated_extra, truncated_terminal] = arrival_step_extra(config);
-  EXPECT_FALSE(truncated_terminal);
-  EXPECT_NEAR(truncated_extra, 0.05, 1e-5);
+  const ArrivalStep truncated = arrive();
+  ASSERT_GT(truncated.step, 0);
+  EXPECT_FALSE(truncated.terminal);
+  EXPECT_NEAR(truncated.extra, 0.05, 1e-5);
   config.episode.arrival_mode = ArrivalMode::kContinue;  // continue mode: r_arrival every step inside, no bonus
   config.episode.arrival_terminal = true;
-  const auto [continue_extra, continue_terminal] = arrival_step_extra(config);
-  EXPECT_FALSE(continue_terminal);
-  EXPECT_NEAR(continue_extra, 0.05, 1e-5);
+  const ArrivalStep continued = arrive();
+  ASSERT_GT(continued.step, 0);
+  EXPECT_FALSE(continued.terminal);
+  EXPECT_NEAR(continued.extra, 0.05, 1e-5);
 }
 
 TEST(ArenaTest, StoppedAgentIsNotPushedAway) {
