@@ -102,8 +102,9 @@ void LabTransitions::complete(int robot, const LabRobotStep& outcome, std::span<
   const double previous = std::hypot(g.x - t.position.x, g.y - t.position.y);
   const double d = std::hypot(g.x - outcome.position.x, g.y - outcome.position.y);
   const common::CollisionCounts counts = common::count_collisions_by_kind(scenario_, positions, self);
-  const double reward =
-      common::compute_reward(scenario_.reward, arrival_radius_, {previous, d, counts.total(), counts.proximity});
+  const bool terminal_arrival = (outcome.reasons & kStopArrived) != 0 && scenario_.episode.arrival_terminal;
+  const double reward = common::compute_reward(scenario_.reward, arrival_radius_,
+                                               {previous, d, counts.total(), counts.proximity, terminal_arrival});
 
   common::TransitionChunk& c = t.chunk;
   if (!c.rewards.empty() && (c.steps() >= config_.chunk_length || c.policy_version != t.policy_version)) emit(t);

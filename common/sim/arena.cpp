@@ -267,9 +267,12 @@ struct Arena::Impl {
       result.collisions[i] = collisions;
       result.danger[i] = collisions > 0 ? 1 : 0;
       result.danger_kinds[i] = danger_kinds(counts);
-      result.reward[i] = static_cast<float>(compute_reward(
-          config.reward, arrival_radius, {previous, d, collisions, counts.proximity}));
-      if (d < arrival_radius && !arrived[i]) {
+      const bool arrives = d < arrival_radius && !arrived[i];
+      result.reward[i] = static_cast<float>(
+          compute_reward(config.reward, arrival_radius,
+                         {previous, d, collisions, counts.proximity,
+                          arrives && stop_mode && config.episode.arrival_terminal}));
+      if (arrives) {
         arrived[i] = 1;
         agents[i].arrived = true;
         if (stop_mode) {
@@ -280,7 +283,6 @@ struct Arena::Impl {
           k.v = k.omega = k.vx = k.vy = 0.0;
           if (config.episode.arrival_terminal) {
             result.terminal[i] = 1;
-            result.reward[i] += static_cast<float>(config.reward.terminal_arrival_bonus);
           } else {
             result.truncated[i] = 1;
           }

@@ -10,6 +10,7 @@ double compute_reward(const RewardConfig& reward, double arrival_radius, const R
   if (step.goal_distance < arrival_radius) r += reward.r_arrival;
   r += reward.c_collision * step.collisions;
   r += reward.c_proximity * step.proximity;
+  if (step.terminal_arrival) r += reward.terminal_arrival_bonus;
   return r;
 }
 

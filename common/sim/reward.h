@@ -20,14 +20,16 @@ struct RewardInput {
   int collisions = 0;
   /// proximity_load() after the step (0 unless reward.c_proximity is set).
   double proximity = 0.0;
+  /// The step is an arrival that ends the agent's episode as terminal (stop
+  /// mode with episode.arrival_terminal): reward.terminal_arrival_bonus is paid.
+  bool terminal_arrival = false;
 };
 
 /// r = w_goal*(d_{t-1} - d_t) + (d_t < arrival_radius ? r_arrival : 0) + c_collision*collisions
-///     + c_proximity*proximity (the last term is not in the paper; 0 by default).
+///     + c_proximity*proximity + (terminal_arrival ? terminal_arrival_bonus : 0)
+/// (the last two terms are not in the paper; 0 by default).
 /// The arrival term is paid on every step that ends inside the radius; in stop
 /// mode an agent has no step after its arrival step, so it is paid once.
-/// reward.terminal_arrival_bonus is not here: the arena adds it to a terminal
-/// arrival step (stop mode), which this function cannot tell.
 double compute_reward(const RewardConfig& reward, double arrival_radius, const RewardInput& step);
 
 /// Collisions of one agent by what it is in danger with.
