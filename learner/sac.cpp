@@ -110,6 +110,12 @@ Sac::Sac(int obs_dim, int act_dim, const SacConfig& config, std::uint64_t seed)
   actor_.network().forward(obs, actor_next_ws_);
   RowMatrix head_grad = RowMatrix::Zero(b, 2 * act_dim);
   actor_.network().backward(obs, head_grad, actor_ws_, &grad_actor_);
+  deferred_actor_layer_ = actor_.network().num_layers() - 2;
+  if (deferred_actor_layer_ >= 0) {
+    actor_.network().backward_deferring(obs, head_grad, actor_ws_, &grad_actor_,
+                                        deferred_actor_layer_, [](void*) {}, nullptr);
+    actor_.network().deferred_weight_gradient(obs, actor_ws_, deferred_actor_layer_, &grad_actor_);
+  }
   for (auto* ws : {&q1_ws_, &q2_ws_, &q1_target_ws_, &q2_target_ws_}) {
     q1_.forward(obs, act, *ws);
     q1_.backward(obs, act, dq, *ws, &grad_q1_, nullptr, &grad_action_1_);
@@ -189,8 +195,10 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   stats.alpha = alpha_now;
 
   // ---- target y = r + gamma (1 - d) (min Qtarg(s', a') - alpha log pi(a'|s')) ----
+  begin_job(kActorForwardObs);  // the policy at s, sampled in the critic step
   actor_net.forward(batch.next_obs, actor_next_ws_);
   sample_actions(actor_next_ws_.output(), next_action_, next_log_prob_, false);
+  finish_job(kActorForwardObs);
   run_phase(kTargetQ);
   target_q_ = batch.reward.array() +
               config_.gamma * (1.0f - batch.terminal.array()) *
@@ -201,7 +209,6 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
   // update (its target is not used again in this update) ----
   begin_phase(kCriticStep);
   // Meanwhile: the policy sample at s (kept for the actor step) and the alpha step.
-  actor_net.forward(batch.obs, actor_ws_);
   sample_actions(actor_ws_.output(), action_pi_, log_prob_, true);
   stats.entropy = -log_prob_.mean();
   // d/dlog_alpha of -mean(log_alpha (log pi + target_entropy)).
@@ -236,7 +243,7 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
     grad_head_.rightCols(a).array() =
         (grad_u * std_.array() * noise_.array() - alpha_now * inv_b) * clamp_mask_.array();
   }
-  actor_net.backward(batch.obs, grad_head_, actor_ws_, &grad_actor_);
+  actor_backward();
   common::adam_step(actor_adam_config_, actor_adam_, actor_.network().parameters(), grad_actor_);
   batch_ = nullptr;
   ++update_count_;
@@ -298,7 +305,48 @@ std::pair<std::uint64_t, std::uint64_t> Sac::helper_jobs() const {
   return {helper_->jobs_by_helper(), helper_->jobs_by_caller()};
 }
 
-void Sac::run_job(void* self, int phase) { static_cast<Sac*>(self)->critic_half(phase, 1); }
+void Sac::run_job(void* self, int job) {
+  Sac& sac = *static_cast<Sac*>(self);
+  switch (job) {
+    case kActorForwardObs:
+      sac.actor_.network().forward(sac.batch_->obs, sac.actor_ws_);
+      return;
+    case kActorWeightGradient:
+      sac.actor_.network().deferred_weight_gradient(sac.batch_->obs, sac.actor_ws_,
+                                                    sac.deferred_actor_layer_, &sac.grad_actor_);
+      return;
+    default:
+      sac.critic_half(job, 1);
+  }
+}
+
+void Sac::begin_job(int job) {
+  if (helper_) helper_->start(&Sac::run_job, this, job);
+}
+
+void Sac::finish_job(int job) {
+  if (helper_) {
+    helper_->wait();
+  } else {
+    run_job(this, job);
+  }
+}
+
+void Sac::actor_gradient_ready(void* self) {
+  Sac& sac = *static_cast<Sac*>(self);
+  sac.helper_->start(&Sac::run_job, self, kActorWeightGradient);
+}
+
+void Sac::actor_backward() {
+  const Mlp& net = actor_.network();
+  if (!helper_ || deferred_actor_layer_ < 0) {
+    net.backward(batch_->obs, grad_head_, actor_ws_, &grad_actor_);
+    return;
+  }
+  net.backward_deferring(batch_->obs, grad_head_, actor_ws_, &grad_actor_, deferred_actor_layer_,
+                         &Sac::actor_gradient_ready, this);
+  helper_->wait();
+}
 
 std::string Sac::set_update_threads(int threads, const std::vector<int>& helper_cpus) {
   MACT_CHECK(threads == 1 || threads == 2) << "update threads " << threads << ", expected 1 or 2";

@@ -19,10 +19,13 @@
 ///
 /// All buffers are allocated at construction for config.batch_size; update()
 /// with that batch size allocates nothing. Not thread-safe: one caller. With
-/// set_update_threads(2) an update runs the second critic's half (its target,
-/// its step, its pass for the actor loss) on a helper thread
-/// (learner/update_helper.h) while the caller does the rest; the two halves
-/// share no data they write, so the result is bit-identical to one thread.
+/// set_update_threads(2) an update runs on a helper thread
+/// (learner/update_helper.h) the second critic's half (its target, its step,
+/// its pass for the actor loss), the actor's forward on s (while the caller
+/// does the one on s') and the weight gradient of the actor's last hidden
+/// layer (while the caller propagates below it), and the caller does the
+/// rest; the two share no data they write, so the result is bit-identical to
+/// one thread.
 
 #include <cstdint>
 #include <memory>
@@ -145,6 +148,9 @@ class Sac {
   // the helper runs when there is one (run_job); the caller runs k = 0 first
   // and k = 1 after it when there is none.
   enum Phase : int { kTargetQ = 0, kCriticStep = 1, kActorLossForward = 2, kActorLossBackward = 3 };
+  // Jobs that are not a critic's half: the actor's forward on s, and the
+  // weight gradient of its layer deferred_actor_layer_ during its backward.
+  enum Job : int { kActorForwardObs = 4, kActorWeightGradient = 5 };
   void critic_half(int phase, int k);
   // Both halves of a phase: begin_phase hands half 1 to the helper (if any),
   // finish_phase runs half 0 and then waits for, or runs, half 1. The caller
@@ -155,7 +161,14 @@ class Sac {
     begin_phase(phase);
     finish_phase(phase);
   }
-  static void run_job(void* self, int phase);
+  static void run_job(void* self, int job);
+  // Hands `job` to the helper (if any); finish_job waits for it or, without
+  // a helper, runs it.
+  void begin_job(int job);
+  void finish_job(int job);
+  // The actor's backward into grad_actor_, with the helper's share.
+  void actor_backward();
+  static void actor_gradient_ready(void* self);
 
   int obs_dim_;
   int act_dim_;
@@ -188,6 +201,9 @@ class Sac {
   Eigen::VectorXf q1_is_min_;
 
   std::unique_ptr<UpdateHelper> helper_;
+  // The actor layer whose weight gradient the helper computes (the last
+  // hidden one's: its dz is ready right after the small output layer).
+  int deferred_actor_layer_ = 0;
 };
 
 }  // namespace mact::learner

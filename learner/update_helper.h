@@ -7,7 +7,7 @@
 ///
 /// Handoff: a job state (posted, taken by the helper, taken by the caller,
 /// done; std::atomic, release / acquire) and a request counter the helper
-/// sleeps on. Each side spins for a bounded time (an update hands over four
+/// sleeps on. Each side spins for a bounded time (an update hands over six
 /// times within about a millisecond), then sleeps (std::atomic::wait, a
 /// futex), so an idle learner costs no CPU. The caller takes a job back that
 /// the helper has not started when the caller gets to wait(): on a machine

@@ -130,10 +130,43 @@ void Mlp::backward(ConstRowMatrixRef input_a, ConstRowMatrixRef input_b,
   backward_impl(input_a, &input_b, grad_output, ws, grad_parameters, grad_input_a, grad_input_b);
 }
 
+void Mlp::backward_deferring(ConstRowMatrixRef input, ConstRowMatrixRef grad_output,
+                             MlpWorkspace& ws, Eigen::VectorXf* grad_parameters,
+                             int deferred_layer, DeferredReady ready, void* context) const {
+  MACT_CHECK(grad_parameters != nullptr && ready != nullptr) << "backward_deferring needs a gradient and a callback";
+  MACT_CHECK(deferred_layer >= 0 && deferred_layer < num_layers() - 1)
+      << "deferred layer " << deferred_layer << " of " << num_layers();
+  backward_impl(input, nullptr, grad_output, ws, grad_parameters, nullptr, nullptr, deferred_layer,
+                ready, context);
+}
+
+void Mlp::deferred_weight_gradient(ConstRowMatrixRef input, const MlpWorkspace& ws, int layer,
+                                   Eigen::VectorXf* grad_parameters) const {
+  MACT_CHECK(layer >= 0 && layer < num_layers() - 1 && grad_parameters != nullptr &&
+             grad_parameters->size() == parameters_.size())
+      << "deferred weight gradient of layer " << layer;
+  const auto li = static_cast<std::size_t>(layer);
+  const Eigen::Index in = layer_sizes_[li];
+  const Eigen::Index out = layer_sizes_[li + 1];
+  const Eigen::Index batch = ws.delta_deferred.rows();
+  MACT_CHECK(ws.delta_deferred.cols() == out) << "no deferred gradient of layer " << layer << " in the workspace";
+  // The same expressions as backward_impl's, so the same floats.
+  const ConstStridedMap dz = strided(ws.delta_deferred.data(), batch, out, out);
+  WeightMap gw(grad_parameters->data() + offsets_[li], in, out);
+  BiasMap gb(grad_parameters->data() + offsets_[li] + in * out, out);
+  if (layer > 0) {
+    gw.noalias() = ws.activations[li - 1].transpose() * dz;
+  } else {
+    gw.noalias() = input.transpose() * dz;
+  }
+  gb.noalias() = dz.colwise().sum().transpose();
+}
+
 void Mlp::backward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* input_b,
                         ConstRowMatrixRef grad_output, MlpWorkspace& ws,
                         Eigen::VectorXf* grad_parameters, RowMatrix* grad_input_a,
-                        RowMatrix* grad_input_b) const {
+                        RowMatrix* grad_input_b, int deferred_layer, DeferredReady ready,
+                        void* context) const {
   const int layers = num_layers();
   MACT_CHECK(ws.activations.size() == static_cast<std::size_t>(layers))
       << "backward without a forward on this workspace";
@@ -157,7 +190,7 @@ void Mlp::backward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* inpu
     const Eigen::Index out = layer_sizes_[li + 1];
     const ConstStridedMap dz = strided(dz_data, batch, out, dz_stride);
     const ConstWeightMap w = weight(l);
-    if (grad_parameters != nullptr) {
+    if (grad_parameters != nullptr && l != deferred_layer) {
       WeightMap gw(grad_parameters->data() + offsets_[li], in, out);
       BiasMap gb(grad_parameters->data() + offsets_[li] + in * out, out);
       if (l > 0) {
@@ -171,8 +204,11 @@ void Mlp::backward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* inpu
       gb.noalias() = dz.colwise().sum().transpose();
     }
     if (l > 0) {
-      RowMatrix& next = into_a ? ws.delta_a : ws.delta_b;
-      into_a = !into_a;
+      // The deferred layer's dz gets a buffer of its own: it is read (by the
+      // caller's deferred_weight_gradient) while the ping-pong goes on.
+      const bool deferred_next = l - 1 == deferred_layer;
+      RowMatrix& next = deferred_next ? ws.delta_deferred : into_a ? ws.delta_a : ws.delta_b;
+      if (!deferred_next) into_a = !into_a;
       next.resize(batch, in);
       next.noalias() = dz * w.transpose();
       // ReLU'(z) = 1 where the activation is positive.
@@ -180,6 +216,7 @@ void Mlp::backward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* inpu
       next = (activation.array() > 0.0f).select(next, 0.0f);
       dz_data = next.data();
       dz_stride = in;
+      if (deferred_next) ready(context);
     } else {
       if (grad_input_a != nullptr) {
         grad_input_a->resize(batch, cols_a);

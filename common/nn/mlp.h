@@ -11,6 +11,8 @@
 ///   net.backward(x, dy, ws, nullptr, &dx);   // input gradient only (no param grads)
 ///   net.forward(obs, act, ws);               // two-part input [obs act], no copy
 ///   net.backward(obs, act, dy, ws, &g, nullptr, &d_act);
+///   net.backward_deferring(x, dy, ws, &g, l, ready, ctx);  // W_l's gradient left out:
+///   net.deferred_weight_gradient(x, ws, l, &g);  //   ready(ctx) hands it to another thread
 ///   net.parameters()                         // Eigen::VectorXf, layer by layer:
 ///                                            //   W_l (in_l x out_l, row-major), b_l
 ///   adam_step(...), polyak_update(...)       // common/nn/optimizer.h, on parameters()
@@ -43,6 +45,9 @@ struct MlpWorkspace {
   /// Ping-pong buffers for dL/dz during backward.
   RowMatrix delta_a;
   RowMatrix delta_b;
+  /// dL/dz of the layer whose weight gradient backward_deferring() left to
+  /// the caller (Mlp::deferred_weight_gradient reads it).
+  RowMatrix delta_deferred;
 
   /// The network output of the last forward, batch x output_dim.
   const RowMatrix& output() const { return activations.back(); }
@@ -104,6 +109,25 @@ class Mlp {
                 ConstRowMatrixRef grad_output, MlpWorkspace& ws, Eigen::VectorXf* grad_parameters,
                 RowMatrix* grad_input_a, RowMatrix* grad_input_b) const;
 
+  /// Called by backward_deferring once the deferred layer's dL/dz is ready.
+  using DeferredReady = void (*)(void* context);
+  /// backward(input, grad_output, ws, grad_parameters) without the weight and
+  /// bias gradient of layer `deferred_layer` (0 <= deferred_layer <
+  /// num_layers() - 1): as soon as that layer's dL/dz is known (in
+  /// ws.delta_deferred), it calls ready(context) and goes on with the rest.
+  /// The caller completes grad_parameters with deferred_weight_gradient(),
+  /// typically on another thread while this one propagates further down (the
+  /// two write disjoint blocks of grad_parameters), and before the next
+  /// forward or backward on `ws`. The result is the same floats as backward().
+  void backward_deferring(ConstRowMatrixRef input, ConstRowMatrixRef grad_output, MlpWorkspace& ws,
+                          Eigen::VectorXf* grad_parameters, int deferred_layer,
+                          DeferredReady ready, void* context) const;
+  /// Writes layer `layer`'s weight and bias gradient (its block of
+  /// grad_parameters, nothing else) from the dL/dz that backward_deferring
+  /// left in `ws`; `input` is the one given to it.
+  void deferred_weight_gradient(ConstRowMatrixRef input, const MlpWorkspace& ws, int layer,
+                                Eigen::VectorXf* grad_parameters) const;
+
   /// Multiply-adds of one forward per sample (sum of in_l * out_l).
   std::int64_t forward_macs_per_sample() const;
 
@@ -113,7 +137,8 @@ class Mlp {
   void backward_impl(ConstRowMatrixRef input_a, const ConstRowMatrixRef* input_b,
                      ConstRowMatrixRef grad_output, MlpWorkspace& ws,
                      Eigen::VectorXf* grad_parameters, RowMatrix* grad_input_a,
-                     RowMatrix* grad_input_b) const;
+                     RowMatrix* grad_input_b, int deferred_layer = -1,
+                     DeferredReady ready = nullptr, void* context = nullptr) const;
 
   std::vector<int> layer_sizes_;
   std::vector<std::ptrdiff_t> offsets_;  // per layer: start of W_l in parameters_

@@ -314,8 +314,10 @@ TEST(SacTest, TwoUpdateThreadsGiveBitIdenticalResults) {
     ASSERT_EQ(a.entropy, b.entropy) << "update " << i;
   }
   EXPECT_EQ(one.helper_jobs(), (std::pair<std::uint64_t, std::uint64_t>{0, 0}));
-  // Four handoffs per update, each run by the helper or taken back by the caller.
-  EXPECT_EQ(two.helper_jobs().first + two.helper_jobs().second, 4u * 200u);
+  // Six handoffs per update (the critics' four phases, the actor's forward on
+  // s, a layer of its weight gradient), each run by the helper or taken back
+  // by the caller.
+  EXPECT_EQ(two.helper_jobs().first + two.helper_jobs().second, 6u * 200u);
   EXPECT_EQ(one.log_alpha(), two.log_alpha());
   EXPECT_EQ(one.policy().network().parameters(), two.policy().network().parameters());
   for (int k = 0; k < 2; ++k) {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <random>
+#include <thread>
 #include <vector>
 
 #include "tests/common/nn/malloc_counter.h"
@@ -153,6 +154,56 @@ TEST(MlpTest, BatchOneEqualsRowsOfBatchN) {
   for (int i = 0; i < 10; ++i) {
     net.forward(x.row(i), ws_one);
     EXPECT_TRUE(ws_one.output().isApprox(ws_batch.output().row(i), 1e-5f)) << "row " << i;
+  }
+}
+
+// A layer's weight gradient left to the caller, computed on another thread
+// while backward propagates further down: the same floats as backward(), the
+// callback called once, and the deferred block untouched until the caller
+// writes it.
+TEST(MlpTest, DeferredWeightGradientOnAnotherThreadEqualsBackward) {
+  for (const std::vector<int>& sizes : {std::vector<int>{7, 5, 3}, std::vector<int>{55, 128, 128, 4},
+                                        std::vector<int>{9, 16, 12, 8, 2}}) {
+    Rng rng(11);
+    Mlp net(sizes, rng);
+    const RowMatrix x = random_matrix(32, sizes.front(), rng);
+    const RowMatrix dy = random_matrix(32, sizes.back(), rng);
+    MlpWorkspace ws;
+    net.forward(x, ws);
+    Eigen::VectorXf expected;
+    net.backward(x, dy, ws, &expected);
+    for (int deferred = 0; deferred + 1 < net.num_layers(); ++deferred) {
+      SCOPED_TRACE("layers " + std::to_string(net.num_layers()) + ", deferred " + std::to_string(deferred));
+      const std::ptrdiff_t begin = net.weight_offset(deferred);
+      const std::ptrdiff_t end = begin + static_cast<std::ptrdiff_t>(sizes[deferred]) * sizes[deferred + 1] +
+                                 sizes[deferred + 1];
+      struct Context {
+        const Mlp* net;
+        const RowMatrix* x;
+        MlpWorkspace* ws;
+        Eigen::VectorXf* grad;
+        int layer;
+        int calls = 0;
+        std::thread thread;
+      };
+      Eigen::VectorXf grad = Eigen::VectorXf::Constant(net.num_parameters(), -7.0f);
+      Context context{&net, &x, &ws, &grad, deferred, 0, std::thread()};
+      net.backward_deferring(x, dy, ws, &grad, deferred, [](void* raw) {
+        auto& c = *static_cast<Context*>(raw);
+        ++c.calls;
+        c.thread = std::thread([&c] { c.net->deferred_weight_gradient(*c.x, *c.ws, c.layer, c.grad); });
+      }, &context);
+      ASSERT_EQ(context.calls, 1);
+      context.thread.join();
+      EXPECT_EQ(grad, expected);  // bit for bit
+
+      // Without the caller's share the deferred block keeps what it held.
+      Eigen::VectorXf partial = Eigen::VectorXf::Constant(net.num_parameters(), -7.0f);
+      net.backward_deferring(x, dy, ws, &partial, deferred, [](void*) {}, nullptr);
+      EXPECT_TRUE((partial.segment(begin, end - begin).array() == -7.0f).all());
+      EXPECT_EQ(partial.head(begin), expected.head(begin));
+      EXPECT_EQ(partial.tail(partial.size() - end), expected.tail(expected.size() - end));
+    }
   }
 }
 
