@@ -1,0 +1,31 @@
+# A local cluster for 10 agents: one learner, one discriminator, two actors
+# over DDS on this machine. Run from the repository root:
+#   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml
+# Keys and behaviour: docs/CLUSTER.md, "Launcher". Paths are relative to the
+# folder mact_launch runs in. The processes read the training YAML (their own
+# default); point a role at its own file when it has one. They read the
+# cluster's recipe, train_10_cluster.yaml: mact_train's recipe (train_10.yaml)
+# unchanged, plus the service's hand-over, clocked as one process steps (its
+# header says how; docs/RESULTS.md sections 27 and 32).
+bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
+output_dir: /work/runs/s21/timing/cl_nockpt
+domain: 0
+# The learner's update on two threads (service.update_threads 0 = auto: 2
+# where the learner may use more than one CPU; with pin_learner the helper
+# runs on the CPUs beside the learner's), the discriminator at normal
+# priority: under SCHED_IDLE it fell ~2,000 steps behind the clocked learner
+# (RESULTS 32), where free-running actors left it enough idle CPU (RESULTS
+# 26). 1.17-1.28x one process's wall-clock (docs/BENCHMARKS.md, "Learner
+# updates/s"); free-running with the discriminator idle, 1.46x:
+# experiments/cluster_10_free_running.yaml. The one-thread timing:
+# experiments/cluster_10_one_update_thread.yaml.
+learner: {config: /work/runs/s21/timing/train_nockpt.yaml}
+discriminator: {config: /work/runs/s21/timing/train_nockpt.yaml, enabled: true, idle_priority: false}
+# Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
+# in-process trainer steps them (so the two train on the same data shape).
+actors: {count: 2, config: /work/runs/s21/timing/train_nockpt.yaml, extra_args: [--arenas, '2']}
+restart: {policy: on_failure, max_restarts: 3}
+# The learner alone on one CPU, the discriminator and actors on the others:
+# on 2 cores the hot swap's p99 is 1.6-3.1 ms instead of ~5 ms, the training
+# as fast (docs/BENCHMARKS.md, "Hot swap"). No effect on a one-CPU machine.
+pin_learner: true
