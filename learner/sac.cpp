@@ -110,12 +110,10 @@ Sac::Sac(int obs_dim, int act_dim, const SacConfig& config, std::uint64_t seed)
   actor_.network().forward(obs, actor_next_ws_);
   RowMatrix head_grad = RowMatrix::Zero(b, 2 * act_dim);
   actor_.network().backward(obs, head_grad, actor_ws_, &grad_actor_);
-  deferred_actor_layer_ = actor_.network().num_layers() - 2;
-  if (deferred_actor_layer_ >= 0) {
-    actor_.network().backward_deferring(obs, head_grad, actor_ws_, &grad_actor_,
-                                        deferred_actor_layer_, [](void*) {}, nullptr);
-    actor_.network().deferred_weight_gradient(obs, actor_ws_, deferred_actor_layer_, &grad_actor_);
-  }
+  // hidden_sizes is not empty, so the actor has a hidden layer to defer.
+  actor_.network().backward_deferring(obs, head_grad, actor_ws_, &grad_actor_,
+                                      deferred_actor_layer(), [](void*) {}, nullptr);
+  actor_.network().deferred_weight_gradient(obs, actor_ws_, deferred_actor_layer(), &grad_actor_);
   for (auto* ws : {&q1_ws_, &q2_ws_, &q1_target_ws_, &q2_target_ws_}) {
     q1_.forward(obs, act, *ws);
     q1_.backward(obs, act, dq, *ws, &grad_q1_, nullptr, &grad_action_1_);
@@ -207,7 +205,7 @@ SacStats Sac::update(const common::TransitionBatch& batch) {
 
   // ---- critics: 0.5 sum_k mean (Q_k - y)^2, each critic's step and Polyak
   // update (its target is not used again in this update) ----
-  begin_phase(kCriticStep);
+  begin_job(kCriticStep);
   // Meanwhile: the policy sample at s (kept for the actor step) and the alpha step.
   sample_actions(actor_ws_.output(), action_pi_, log_prob_, true);
   stats.entropy = -log_prob_.mean();
@@ -287,19 +285,6 @@ void Sac::critic_half(int phase, int k) {
   }
 }
 
-void Sac::begin_phase(int phase) {
-  if (helper_) helper_->start(&Sac::run_job, this, phase);
-}
-
-void Sac::finish_phase(int phase) {
-  critic_half(phase, 0);
-  if (helper_) {
-    helper_->wait();
-  } else {
-    critic_half(phase, 1);
-  }
-}
-
 std::pair<std::uint64_t, std::uint64_t> Sac::helper_jobs() const {
   if (!helper_) return {0, 0};
   return {helper_->jobs_by_helper(), helper_->jobs_by_caller()};
@@ -313,7 +298,7 @@ void Sac::run_job(void* self, int job) {
       return;
     case kActorWeightGradient:
       sac.actor_.network().deferred_weight_gradient(sac.batch_->obs, sac.actor_ws_,
-                                                    sac.deferred_actor_layer_, &sac.grad_actor_);
+                                                    sac.deferred_actor_layer(), &sac.grad_actor_);
       return;
     default:
       sac.critic_half(job, 1);
@@ -332,20 +317,17 @@ void Sac::finish_job(int job) {
   }
 }
 
-void Sac::actor_gradient_ready(void* self) {
-  Sac& sac = *static_cast<Sac*>(self);
-  sac.helper_->start(&Sac::run_job, self, kActorWeightGradient);
-}
+void Sac::actor_gradient_ready(void* self) { static_cast<Sac*>(self)->begin_job(kActorWeightGradient); }
 
 void Sac::actor_backward() {
   const Mlp& net = actor_.network();
-  if (!helper_ || deferred_actor_layer_ < 0) {
+  if (!helper_) {
     net.backward(batch_->obs, grad_head_, actor_ws_, &grad_actor_);
     return;
   }
-  net.backward_deferring(batch_->obs, grad_head_, actor_ws_, &grad_actor_, deferred_actor_layer_,
+  net.backward_deferring(batch_->obs, grad_head_, actor_ws_, &grad_actor_, deferred_actor_layer(),
                          &Sac::actor_gradient_ready, this);
-  helper_->wait();
+  finish_job(kActorWeightGradient);
 }
 
 std::string Sac::set_update_threads(int threads, const std::vector<int>& helper_cpus) {

@@ -149,23 +149,26 @@ class Sac {
   // and k = 1 after it when there is none.
   enum Phase : int { kTargetQ = 0, kCriticStep = 1, kActorLossForward = 2, kActorLossBackward = 3 };
   // Jobs that are not a critic's half: the actor's forward on s, and the
-  // weight gradient of its layer deferred_actor_layer_ during its backward.
+  // weight gradient of its layer deferred_actor_layer() during its backward.
   enum Job : int { kActorForwardObs = 4, kActorWeightGradient = 5 };
   void critic_half(int phase, int k);
-  // Both halves of a phase: begin_phase hands half 1 to the helper (if any),
-  // finish_phase runs half 0 and then waits for, or runs, half 1. The caller
-  // may do other work in between.
-  void begin_phase(int phase);
-  void finish_phase(int phase);
-  void run_phase(int phase) {
-    begin_phase(phase);
-    finish_phase(phase);
-  }
+  // A phase's job (or a Job) is the helper's part: begin_job hands it to the
+  // helper (if any), finish_job waits for it or, without a helper, runs it.
+  // The caller may do other work in between; for a phase that is critic 0's
+  // half (finish_phase).
   static void run_job(void* self, int job);
-  // Hands `job` to the helper (if any); finish_job waits for it or, without
-  // a helper, runs it.
   void begin_job(int job);
   void finish_job(int job);
+  void finish_phase(int phase) {
+    critic_half(phase, 0);
+    finish_job(phase);
+  }
+  void run_phase(int phase) {
+    begin_job(phase);
+    finish_phase(phase);
+  }
+  // The last hidden layer (its dz is ready right after the small output layer).
+  int deferred_actor_layer() const { return actor_.network().num_layers() - 2; }
   // The actor's backward into grad_actor_, with the helper's share.
   void actor_backward();
   static void actor_gradient_ready(void* self);
@@ -201,9 +204,6 @@ class Sac {
   Eigen::VectorXf q1_is_min_;
 
   std::unique_ptr<UpdateHelper> helper_;
-  // The actor layer whose weight gradient the helper computes (the last
-  // hidden one's: its dz is ready right after the small output layer).
-  int deferred_actor_layer_ = 0;
 };
 
 }  // namespace mact::learner
