@@ -223,7 +223,9 @@ void LearnerService::run() {
 
   mact::msg::TransitionBatch batch_msg;
   std::deque<common::TransitionChunk> staging;
-  std::map<std::uint32_t, std::uint32_t> restarted_actors;  // actor id -> newest incarnation logged
+  // Actor id -> the newest incarnation whose chunks this process accepted:
+  // each actor's first accepted chunk and each restart are logged once.
+  std::map<std::uint32_t, std::uint32_t> actor_incarnations;
   mact::msg::Policy policy_msg;
   mact::msg::Beta beta_msg;
   mact::msg::LearnerStats stats_msg;
@@ -401,9 +403,14 @@ void LearnerService::run() {
     ++counters_.chunks_received;
     const std::uint64_t incarnations_before = core.buffer().counters().new_incarnations;
     if (core.ingest(chunk) == IngestStatus::kAccepted) {
-      if (core.buffer().counters().new_incarnations > incarnations_before &&
-          restarted_actors[chunk.actor_id] != chunk.incarnation) {
-        restarted_actors[chunk.actor_id] = chunk.incarnation;
+      // A restart is a higher incarnation than the one this process took in
+      // before, or, for an actor first seen since a resume, one the
+      // checkpoint's buffer knows an older incarnation of.
+      const auto [known, first] = actor_incarnations.try_emplace(chunk.actor_id, chunk.incarnation);
+      if (first && core.buffer().counters().new_incarnations == incarnations_before) {
+        spdlog::info("learner: first chunk from actor {} (incarnation {})", chunk.actor_id, chunk.incarnation);
+      } else if (first || chunk.incarnation > known->second) {
+        known->second = chunk.incarnation;
         spdlog::info("learner: actor {} restarted (incarnation {}): its agents start new sequences",
                      chunk.actor_id, chunk.incarnation);
       }

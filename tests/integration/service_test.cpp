@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include <chrono>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -171,7 +172,8 @@ class ServiceTest : public testing::ProcessFixture {
     return ports;
   }
 
-  std::vector<std::string> logs_;
+  // The texts matches point into; a deque never moves its elements.
+  std::deque<std::string> logs_;
 };
 
 const char* kLearnerDone =
@@ -351,10 +353,18 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   EXPECT_GT(observer.learner()->beta(), 0.0f);
   EXPECT_GT(observer.learner()->updates(), updates) << "the learner trains on without the discriminator";
 
-  // (3) kill -9 an actor, restart it with the same id. The restarted actor
+  // (3) kill -9 an actor, restart it with the same id, once the learner took
+  // chunks of the first incarnation in (on a loaded machine they can wait
+  // behind the other actor's; a learner that never saw the first knows no
+  // restart). The restarted actor
   // takes a shared-memory port of its own: reopening one a killed process
   // left (the discriminator's, actor 2's) would remake it under the writers
   // still mapping the old one (common/dds/participant.cpp).
+  const auto first_incarnation = wait_for_log("actor_2", R"(actor 2 \(incarnation (\d+)\))", seconds(5));
+  ASSERT_TRUE(first_incarnation);
+  ASSERT_TRUE(wait_for_log("learner", "first chunk from actor 2 \\(incarnation " + first_incarnation->str(1) + "\\)",
+                           seconds(90)))
+      << "actor 2 log:\n" << log("actor_2");
   ASSERT_TRUE(child("actor_2").signal(SIGKILL));
   ASSERT_TRUE(child("actor_2").wait_for_exit(seconds(5)));
   const std::map<std::string, std::uint64_t> ports_before = shm_ports();
@@ -372,7 +382,12 @@ TEST_F(ServiceTest, SurvivesKilledProcesses) {
   // first let a checkpoint be written after the learner took the new
   // incarnation in (behind a backlog on a loaded machine), so the one it
   // resumes from knows both incarnations.
-  ASSERT_TRUE(wait_for_log("learner", R"(actor 2 restarted \(incarnation (\d+)\))", seconds(90)));
+  const auto second_incarnation = wait_for_log("actor_2_again", R"(actor 2 \(incarnation (\d+)\))", seconds(5));
+  ASSERT_TRUE(second_incarnation);
+  EXPECT_GT(number(*second_incarnation, 1), number(*first_incarnation, 1));
+  ASSERT_TRUE(wait_for_log("learner", "actor 2 restarted \\(incarnation " + second_incarnation->str(1) + "\\)",
+                           seconds(90)))
+      << "restarted actor 2 log:\n" << log("actor_2_again") << "\nactor 1 log:\n" << log("actor_1");
   const auto restart_seen = std::filesystem::file_time_type::clock::now();
   ASSERT_TRUE(observer.poll_until([&] { return std::filesystem::last_write_time(checkpoint) > restart_seen; },
                                   seconds(60)));
