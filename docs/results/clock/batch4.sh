@@ -1,0 +1,13 @@
+#!/bin/bash
+# batch4.sh SEED... : one actor of 4 arenas (experiments/cluster_10_one_actor.yaml) on
+# seeds of RESULTS 32 (where the free-running cluster had missed at least once;
+# the clocked two-actor cluster 8/8 inside), one after another, each evaluated
+# on 50 episodes right after its run. Run as: batch4.sh 1 2 (05:42), then
+# batch4.sh 4 29 30 31 35 (06:55).
+cd /work/main
+for s in "$@"; do
+  CONFIG=deploy/configs/experiments/cluster_10_one_actor.yaml docs/results/clock/readme.sh /work/bin30 one $s
+  /work/bin30/actor/mact_evaluate --policy mact=/work/runs/s23/readme/one_s$s/policy.bin \
+    --scenario deploy/configs/scenario_10.yaml --episodes 50 --out /work/runs/s23/readme/one_s$s/eval50 \
+    > /work/runs/s23/readme/one_s$s.eval.log 2>&1
+done
