@@ -22,7 +22,7 @@
 # (env_steps_per_policy = the arenas of one actor): more actors than that
 # wait at the staging mark, with more lag. Unclocked (policy every 50
 # updates, band 20, no pace, sections 27-31: about two runs in three inside
-# issue 12's target; clocked, fourteen of seventeen): experiments/train_10_cluster_free_running.yaml.
+# issue 12's target; clocked, fifteen of twenty-two): experiments/train_10_cluster_free_running.yaml.
 base: deploy/configs/train_10.yaml
 output_dir: runs/train_10_cluster
 service:

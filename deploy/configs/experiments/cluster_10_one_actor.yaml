@@ -7,7 +7,7 @@
 # update's helper and the discriminator; one actor is one process less to
 # wake at every policy. Measured (RESULTS 36): 568-639 s (1.37x one process
 # on the mean) but inside issue 12's target on three of seven seeds, where
-# the two-actor cluster is on fifteen of twenty-one runs: not the default.
+# the two-actor cluster is on fifteen of twenty-two runs: not the default.
 base: deploy/configs/cluster_10.yaml
 output_dir: runs/experiments/cluster_10_one_actor
 learner: {config: deploy/configs/experiments/train_10_cluster_one_actor.yaml}
