@@ -1,7 +1,5 @@
 #!/bin/bash
-/work/runs/s23/readme.sh /work/bin30 b30 39 40 41 42
-cd /work/main
-t0=$(date +%s.%N)
-/work/bin30/learner/mact_train -c deploy/configs/train_10.yaml -s 39 -o /work/runs/s23/readme/inproc_s39 > /work/runs/s23/readme/inproc_s39.log 2>&1
-t1=$(date +%s.%N)
-echo "inproc seed 39 wall $(echo "$t1 - $t0" | bc) s $(date +%H:%M)" >> /work/runs/s23/readme/times.txt
+# The README's command on seeds 39-42, then one process on seed 39 (binaries of fe342b8 in /work/bin30)
+D=/work/main/docs/results/clock
+$D/readme.sh /work/bin30 b30 39 40 41 42
+$D/inproc.sh 39

@@ -4,10 +4,4 @@
 # the clocked two-actor cluster 8/8 inside), one after another, each evaluated
 # on 50 episodes right after its run. Run as: batch4.sh 1 2 (05:42), then
 # batch4.sh 4 29 30 31 35 (06:55).
-cd /work/main
-for s in "$@"; do
-  CONFIG=deploy/configs/experiments/cluster_10_one_actor.yaml docs/results/clock/readme.sh /work/bin30 one $s
-  /work/bin30/actor/mact_evaluate --policy mact=/work/runs/s23/readme/one_s$s/policy.bin \
-    --scenario deploy/configs/scenario_10.yaml --episodes 50 --out /work/runs/s23/readme/one_s$s/eval50 \
-    > /work/runs/s23/readme/one_s$s.eval.log 2>&1
-done
+CONFIG=deploy/configs/experiments/cluster_10_one_actor.yaml EVAL=1 /work/main/docs/results/clock/readme.sh /work/bin30 one "$@"

@@ -3,10 +3,4 @@
 # binaries of fe342b8 on seeds where one actor of 4 arenas missed (batch4.sh), each evaluated on
 # 50 episodes right after its run: are these seeds still inside with two actors (RESULTS 32
 # passed them with ed69704's binaries)?
-cd /work/main
-for s in "$@"; do
-  docs/results/clock/readme.sh /work/bin30 b30 $s
-  /work/bin30/actor/mact_evaluate --policy mact=/work/runs/s23/readme/b30_s$s/policy.bin \
-    --scenario deploy/configs/scenario_10.yaml --episodes 50 --out /work/runs/s23/readme/b30_s$s/eval50 \
-    > /work/runs/s23/readme/b30_s$s.eval.log 2>&1
-done
+EVAL=1 /work/main/docs/results/clock/readme.sh /work/bin30 b30 "$@"
