@@ -21,8 +21,9 @@
 #   policy_every = env_steps_per_policy x actors x updates_per_env_step
 # (env_steps_per_policy = the arenas of one actor): more actors than that
 # wait at the staging mark, with more lag. Unclocked (policy every 50
-# updates, band 20, no pace, sections 27-31: about two runs in three inside
-# issue 12's target; clocked, fifteen of twenty-two): experiments/train_10_cluster_free_running.yaml.
+# updates, band 20, no pace, sections 27-31 and 37: 26 of 38 runs inside
+# issue 12's target, 1.50x one process in section 37; clocked, fifteen of
+# twenty-two, 1.29x): experiments/train_10_cluster_free_running.yaml.
 base: deploy/configs/train_10.yaml
 output_dir: runs/train_10_cluster
 service:
