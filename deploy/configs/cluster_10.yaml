@@ -5,23 +5,22 @@
 # folder mact_launch runs in. The processes read the training YAML (their own
 # default); point a role at its own file when it has one. They read the
 # cluster's recipe, train_10_cluster.yaml: mact_train's recipe (train_10.yaml)
-# unchanged, plus the service's hand-over, clocked as one process steps (its
-# header says how; docs/RESULTS.md sections 27 and 32).
+# unchanged, plus the service's hand-over, free-running actors behind a
+# staging mark (its header says how; docs/RESULTS.md sections 27, 37, 38).
 bin_dir: build          # where learner/mact_learner, discriminator/mact_discriminator, actor/mact_actor live
 output_dir: runs/cluster_10
 domain: 0
 # The learner's update on two threads (service.update_threads 0 = auto: 2
 # where the learner may use more than one CPU; with pin_learner the helper
-# runs on the CPUs beside the learner's), the discriminator at normal
-# priority: under SCHED_IDLE it fell ~2,000 steps behind the clocked learner
-# (RESULTS 32), where free-running actors left it enough idle CPU (RESULTS
-# 26). 1.17-1.33x one process's wall-clock, 1.26x on the mean of RESULTS
-# 33 (docs/BENCHMARKS.md, "Learner updates/s"); free-running with the
-# discriminator idle, 1.46x:
-# experiments/cluster_10_free_running.yaml. The one-thread timing:
+# runs on the CPUs beside the learner's), the discriminator under SCHED_IDLE
+# (idle_priority): the free-running actors leave it enough idle CPU (RESULTS
+# 26), and it does not delay the helper. 506-555 s a run, 1.57x one process's
+# wall-clock on the mean (RESULTS 38; docs/BENCHMARKS.md, "Learner updates/s"). Clocked
+# as one process steps, with the discriminator at normal priority, 1.29x:
+# experiments/cluster_10_clocked.yaml. The one-thread timing:
 # experiments/cluster_10_one_update_thread.yaml.
 learner: {config: deploy/configs/train_10_cluster.yaml}
-discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: false}
+discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: true}
 # Two actors of 2 arenas each: the 4 arenas of the recipe's num_arenas, as the
 # in-process trainer steps them (so the two train on the same data shape).
 actors: {count: 2, config: deploy/configs/train_10_cluster.yaml, extra_args: [--arenas, '2']}

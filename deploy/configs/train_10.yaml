@@ -5,8 +5,8 @@
 #   build/learner/mact_train -c deploy/configs/train_10.yaml -s 1 -o runs/train_10_s1
 # The local cluster (mact_launch -c deploy/configs/cluster_10.yaml, the README's
 # first command) runs train_10_cluster.yaml: this recipe, plus how the service
-# hands the steps over (every step its own chunk, clocked as one process
-# steps: docs/RESULTS.md sections 27, 32).
+# hands the steps over (every step its own chunk to free-running actors:
+# docs/RESULTS.md sections 27, 37, 38).
 # 1. 300k env steps of the paper's reward (continue mode) with the slot guard;
 # 2. 150k env steps with a contact cost before collisions, arrival ending the
 #    agent's episode (stop mode, as in evaluation), the actor at a sixth of

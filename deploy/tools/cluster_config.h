@@ -30,7 +30,8 @@ struct RoleConfig {
   std::vector<int> cpus;
   /// Linux: the role's processes run under SCHED_IDLE (process::ProcessSpec::
   /// idle_priority): only on CPU time nothing else wants. cluster_10.yaml
-  /// sets it for the discriminator (docs/BENCHMARKS.md, "Learner updates/s").
+  /// sets it for the discriminator (docs/BENCHMARKS.md, "Learner updates/s";
+  /// experiments/cluster_10_clocked.yaml does not: docs/RESULTS.md section 32).
   bool idle_priority = false;
 };
 

@@ -238,26 +238,45 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
     EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
   }
   // The learner's update on the threads the machine gives it (service.update_threads 0: two on
-  // two cores); the discriminator at normal priority: under SCHED_IDLE it fell ~2,000 steps
-  // behind the clocked learner (docs/RESULTS.md section 32).
+  // two cores); the discriminator under SCHED_IDLE, on the CPU the free-running actors leave
+  // (docs/RESULTS.md sections 26 and 37).
   EXPECT_TRUE(config.pin_learner);
   const std::vector<std::string>& argv = plans[0].spec.argv;
   EXPECT_EQ(std::find(argv.begin(), argv.end(), "--update-threads"), argv.end());
-  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
 }
 
-// The cluster as shipped until section 32: free-running actors, the discriminator idle.
-TEST(ShippedClusterConfigTest, FreeRunningOverlayChangesTheHandOverAndTheDiscriminatorsPriority) {
+// The cluster as shipped from section 32 to 38: actors clocked by the learner, the discriminator
+// at normal priority (under SCHED_IDLE it fell ~2,000 steps behind the clocked learner).
+TEST(ShippedClusterConfigTest, ClockedOverlayChangesTheHandOverAndTheDiscriminatorsPriority) {
   std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_free_running.yaml");
+  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_clocked.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
-    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_free_running.yaml");
+    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_clocked.yaml");
   }
-  EXPECT_EQ(plans[3].spec.log_path, "runs/experiments/cluster_10_free_running/logs/actor_2.log");
+  EXPECT_EQ(plans[3].spec.log_path, "runs/experiments/cluster_10_clocked/logs/actor_2.log");
   EXPECT_TRUE(config.pin_learner);
-  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
+  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+}
+
+// One actor of 4 arenas on the clocked cluster (RESULTS 35, 36): its own recipe, the clocked
+// cluster's priorities.
+TEST(ShippedClusterConfigTest, OneActorOverlayIsTheClockedClusterWithOneActorOfFourArenas) {
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_one_actor.yaml");
+  const std::vector<ChildPlan> plans = plan_children(config);
+  ASSERT_EQ(plans.size(), 3u);
+  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
+    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_one_actor.yaml");
+  }
+  const std::vector<std::string>& argv = plans[2].spec.argv;
+  const auto flag = std::find(argv.begin(), argv.end(), "--arenas");
+  ASSERT_NE(flag, argv.end());
+  ASSERT_NE(flag + 1, argv.end());
+  EXPECT_EQ(*(flag + 1), "4");
+  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
 }
 
 TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
@@ -271,7 +290,7 @@ TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
   ASSERT_NE(flag, argv.end());
   ASSERT_NE(flag + 1, argv.end());
   EXPECT_EQ(*(flag + 1), "1");
-  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
 }
 
 // The cluster's recipe of RESULTS sections 22-26, kept as an experiment.
