@@ -13,11 +13,15 @@ domain: 0
 # The learner's update on two threads (service.update_threads 0 = auto: 2
 # where the learner may use more than one CPU; with pin_learner the helper
 # runs on the CPUs beside the learner's), the discriminator under SCHED_IDLE
-# (idle_priority): the free-running actors leave it enough idle CPU (RESULTS
-# 26), and it does not delay the helper. 506-555 s a run, 1.57x one process's
-# wall-clock on the mean (RESULTS 38; docs/BENCHMARKS.md, "Learner updates/s"). Clocked
-# as one process steps, with the discriminator at normal priority, 1.29x:
-# experiments/cluster_10_clocked.yaml. The one-thread timing:
+# (idle_priority), so that it does not delay the helper: it takes the CPU
+# time the others leave, 25-39% of its budgeted steps on 2 cores (one per 4
+# learner updates; one process takes all of them), and beta follows the
+# energy more slowly. 506-555 s a run, 1.55x one process's wall-clock on the
+# mean, five of five inside (RESULTS 38; docs/BENCHMARKS.md, "Learner
+# updates/s"). At normal priority it takes all of its steps, in 569-592 s,
+# and the two runs of that missed (experiments/cluster_10_discriminator_normal.yaml,
+# RESULTS 38). Clocked as one process steps, with the discriminator at
+# normal priority, 1.29x: experiments/cluster_10_clocked.yaml. The one-thread timing:
 # experiments/cluster_10_one_update_thread.yaml.
 learner: {config: deploy/configs/train_10_cluster.yaml}
 discriminator: {config: deploy/configs/train_10_cluster.yaml, enabled: true, idle_priority: true}

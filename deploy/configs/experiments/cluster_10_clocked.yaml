@@ -2,7 +2,7 @@
 # shipped from section 32 to section 38: the actors clocked by the learner as
 # one process steps (train_10_cluster_clocked.yaml) and the discriminator at
 # normal priority: under SCHED_IDLE it fell ~2,000 steps behind the clocked
-# learner (RESULTS 32), where free-running actors leave it enough idle CPU.
+# learner (RESULTS 32).
 # 1.17-1.33x one process's wall-clock (RESULTS 33), 639 s with section 37's
 # binaries (1.29x); 15 of 22 runs inside issue 12's target.
 #   unshare -n sh -c 'ip link set lo up && exec build/deploy/tools/mact_launch \
