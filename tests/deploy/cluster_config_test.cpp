@@ -17,6 +17,13 @@ using Args = std::vector<std::string>;
 
 const std::string kFakeConfigs = std::string(MACT_SOURCE_DIR) + "/tests/deploy/fake_configs";
 
+// The value after `flag` in a child's argv, "(none)" when the flag (or its value) is missing.
+std::string flag_value(const ChildPlan& plan, const std::string& flag) {
+  const std::vector<std::string>& argv = plan.spec.argv;
+  const auto it = std::find(argv.begin(), argv.end(), flag);
+  return it == argv.end() || it + 1 == argv.end() ? std::string("(none)") : *(it + 1);
+}
+
 class ClusterConfigTest : public ::testing::Test {
  protected:
   std::string write(const std::string& yaml) {
@@ -173,11 +180,7 @@ TEST_F(ClusterConfigTest, CpusReachTheirRolesProcesses) {
 // cpus win; one CPU: nothing pinned.
 TEST_F(ClusterConfigTest, PinLearnerGivesTheLearnerACpuOfItsOwn) {
   ClusterConfig config = load_cluster_config(write(roles() + "pin_learner: true\n"));
-  auto helper_cpus = [](const ChildPlan& plan) {
-    const std::vector<std::string>& argv = plan.spec.argv;
-    const auto flag = std::find(argv.begin(), argv.end(), "--helper-cpus");
-    return flag == argv.end() || flag + 1 == argv.end() ? std::string("(none)") : *(flag + 1);
-  };
+  auto helper_cpus = [](const ChildPlan& plan) { return flag_value(plan, "--helper-cpus"); };
   std::vector<ChildPlan> plans = plan_children(config, {0, 1, 2, 3});
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(plans[0].spec.cpus, std::vector<int>{3});
@@ -241,8 +244,7 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   // two cores); the discriminator under SCHED_IDLE, on the CPU the free-running actors leave
   // (docs/RESULTS.md sections 26 and 37).
   EXPECT_TRUE(config.pin_learner);
-  const std::vector<std::string>& argv = plans[0].spec.argv;
-  EXPECT_EQ(std::find(argv.begin(), argv.end(), "--update-threads"), argv.end());
+  EXPECT_EQ(flag_value(plans[0], "--update-threads"), "(none)");
   for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
 }
 
@@ -271,11 +273,7 @@ TEST(ShippedClusterConfigTest, OneActorOverlayIsTheClockedClusterWithOneActorOfF
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
     EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_one_actor.yaml");
   }
-  const std::vector<std::string>& argv = plans[2].spec.argv;
-  const auto flag = std::find(argv.begin(), argv.end(), "--arenas");
-  ASSERT_NE(flag, argv.end());
-  ASSERT_NE(flag + 1, argv.end());
-  EXPECT_EQ(*(flag + 1), "4");
+  EXPECT_EQ(flag_value(plans[2], "--arenas"), "4");
   for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
 }
 
@@ -285,11 +283,7 @@ TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(config.learner.config, "deploy/configs/train_10_cluster.yaml");
-  const std::vector<std::string>& argv = plans[0].spec.argv;
-  const auto flag = std::find(argv.begin(), argv.end(), "--update-threads");
-  ASSERT_NE(flag, argv.end());
-  ASSERT_NE(flag + 1, argv.end());
-  EXPECT_EQ(*(flag + 1), "1");
+  EXPECT_EQ(flag_value(plans[0], "--update-threads"), "1");
   for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
 }
 

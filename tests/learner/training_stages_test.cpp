@@ -212,39 +212,49 @@ TEST(TrainingStagesTest, FiveAgentRecipeSharesTheTenAgentFirstStage) {
   }
 }
 
+// How the service hands the steps over: the keys the cluster's configs set.
+struct HandOver {
+  int chunk_length;
+  int staging_high_water;
+  int policy_every;
+  double env_steps_per_policy;
+  double rate_error_buffer;
+  double update_count_period;
+  double beta_period;
+};
+
+void expect_hand_over(const common::dds::ServiceConfig& service, const HandOver& expected, const std::string& what) {
+  EXPECT_EQ(service.chunk_length, expected.chunk_length) << what;
+  EXPECT_EQ(service.staging_high_water, expected.staging_high_water) << what;
+  EXPECT_EQ(service.policy_every, expected.policy_every) << what;
+  EXPECT_EQ(service.env_steps_per_policy, expected.env_steps_per_policy) << what;
+  EXPECT_EQ(service.rate_error_buffer, expected.rate_error_buffer) << what;
+  EXPECT_EQ(service.update_count_period, expected.update_count_period) << what;
+  EXPECT_EQ(service.beta_period, expected.beta_period) << what;
+}
+
 // The cluster's recipe (train_10_cluster.yaml, what cluster_10.yaml's processes
 // read) is train_10.yaml's learning recipe unchanged plus the service's
 // hand-over: every step its own chunk, free-running actors behind a staging
-// mark of 64 chunks, a rate band of 20 updates, the policy, update count and
-// beta at the service's defaults (docs/RESULTS.md sections 27, 37 and 38).
+// mark of 64 chunks, a rate band of 20 updates, the policy (every 50 updates,
+// unpaced), the update count and beta at the service's defaults
+// (docs/RESULTS.md sections 27, 37 and 38).
 TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAFreeRunningOneStepHandOver) {
   const StagedTrainingPlan ten = load_training_stages("deploy/configs/train_10.yaml");
   const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
   ASSERT_EQ(cluster.stages.size(), 2u);
   const common::dds::ServiceConfig defaults;
+  expect_hand_over(defaults, {50, 256, 50, 0.0, 500.0, 0.0, 1.0}, "the service's defaults");
   for (std::size_t k = 0; k < 2; ++k) {
     const std::vector<std::string> learning = stage_differences(cluster, ten, k, true);
     EXPECT_TRUE(learning.empty()) << ::testing::PrintToString(learning);
     const std::vector<std::string> all = stage_differences(cluster, ten, k);
     ASSERT_EQ(all.size(), 1u) << ::testing::PrintToString(all);
     EXPECT_NE(all[0].find("service"), std::string::npos) << all[0];
-    const common::dds::ServiceConfig& service = cluster.stages[k].config.service;
-    EXPECT_EQ(service.chunk_length, 1);
-    EXPECT_EQ(service.staging_high_water, 64);
     EXPECT_EQ(cluster.stages[k].config.updates_per_env_step, 1.0);
-    EXPECT_EQ(service.rate_error_buffer, 20.0);
-    EXPECT_EQ(defaults.rate_error_buffer, 500.0);
-    // Unpaced: a policy every 50 updates, the update count with the stats and beta once a second.
-    EXPECT_EQ(service.policy_every, 50);
-    EXPECT_EQ(service.env_steps_per_policy, 0.0);
-    EXPECT_EQ(service.update_count_period, 0.0);
-    EXPECT_EQ(service.beta_period, 1.0);
-    EXPECT_EQ(service.policy_every, defaults.policy_every);
-    EXPECT_EQ(service.env_steps_per_policy, defaults.env_steps_per_policy);
-    EXPECT_EQ(service.update_count_period, defaults.update_count_period);
-    EXPECT_EQ(service.beta_period, defaults.beta_period);
-    EXPECT_EQ(service.stats_period, defaults.stats_period);
-    EXPECT_EQ(ten.stages[k].config.service.chunk_length, defaults.chunk_length);
+    expect_hand_over(cluster.stages[k].config.service, {1, 64, 50, 0.0, 20.0, 0.0, 1.0}, cluster.stages[k].name);
+    EXPECT_EQ(cluster.stages[k].config.service.stats_period, defaults.stats_period);
+    expect_hand_over(ten.stages[k].config.service, {50, 256, 50, 0.0, 500.0, 0.0, 1.0}, "train_10.yaml");
   }
   EXPECT_EQ(cluster.stages[0].config.sac.actor_learning_rate, 3.0e-4f);
   EXPECT_EQ(cluster.stages[1].config.init_checkpoint, "runs/train_10_cluster/0_stage1/checkpoint.bin");
@@ -252,9 +262,10 @@ TEST(TrainingStagesTest, ClusterRecipeIsTheTenAgentRecipeWithAFreeRunningOneStep
 
 // The cluster's hand-over of sections 32-37 (an experiment now): the actors
 // clocked as one process steps - a policy per step of both 2-arena actors (4
-// updates), one step of an actor's arenas per version, a rate band of 1
-// update, the update count and beta at 100-200 Hz - the rest of the recipe the
-// same. And one actor of 4 arenas on it (section 35): 4 env steps per version.
+// updates, at one update per env step), one step of an actor's arenas per
+// version, a rate band of 1 update, the update count and beta at 100-200 Hz -
+// the rest of the recipe the same. And one actor of 4 arenas on it (section
+// 35): 4 env steps per version, one key more.
 TEST(TrainingStagesTest, ClockedClusterRecipeChangesOnlyTheClock) {
   const StagedTrainingPlan cluster = load_training_stages("deploy/configs/train_10_cluster.yaml");
   const StagedTrainingPlan clocked =
@@ -266,20 +277,11 @@ TEST(TrainingStagesTest, ClockedClusterRecipeChangesOnlyTheClock) {
   for (std::size_t k = 0; k < 2; ++k) {
     const std::vector<std::string> learning = stage_differences(clocked, cluster, k, true);
     EXPECT_TRUE(learning.empty()) << ::testing::PrintToString(learning);
-    const common::dds::ServiceConfig& service = clocked.stages[k].config.service;
-    EXPECT_EQ(service.chunk_length, 1);
-    EXPECT_EQ(service.staging_high_water, 64);
-    // One version per step of cluster_10.yaml's two actors of 2 arenas, at one update per env step.
     EXPECT_EQ(clocked.stages[k].config.updates_per_env_step, 1.0);
-    EXPECT_EQ(service.policy_every, 4);
-    EXPECT_EQ(service.env_steps_per_policy, 2.0);
-    EXPECT_EQ(service.rate_error_buffer, 1.0);
-    EXPECT_EQ(service.update_count_period, 0.01);
-    EXPECT_EQ(service.beta_period, 0.005);
+    expect_hand_over(clocked.stages[k].config.service, {1, 64, 4, 2.0, 1.0, 0.01, 0.005}, "clocked");
     const std::vector<std::string> one = stage_differences(one_actor, clocked, k);
     ASSERT_EQ(one.size(), 1u) << ::testing::PrintToString(one);
-    EXPECT_EQ(one_actor.stages[k].config.service.env_steps_per_policy, 4.0);
-    EXPECT_EQ(one_actor.stages[k].config.service.policy_every, 4);
+    expect_hand_over(one_actor.stages[k].config.service, {1, 64, 4, 4.0, 1.0, 0.01, 0.005}, "one actor");
   }
 }
 
