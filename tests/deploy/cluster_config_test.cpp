@@ -24,6 +24,13 @@ std::string flag_value(const ChildPlan& plan, const std::string& flag) {
   return it == argv.end() || it + 1 == argv.end() ? std::string("(none)") : *(it + 1);
 }
 
+// Every role (learner, discriminator, actors) of `config` reads `training_config`.
+void expect_every_role_reads(const ClusterConfig& config, const std::string& training_config) {
+  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
+    EXPECT_EQ(role->config, training_config);
+  }
+}
+
 class ClusterConfigTest : public ::testing::Test {
  protected:
   std::string write(const std::string& yaml) {
@@ -237,9 +244,7 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   EXPECT_EQ(plans[0].spec.argv[0], "build/learner/mact_learner");
   EXPECT_EQ(plans[3].spec.log_path, "runs/cluster_10/logs/actor_2.log");
   // Every process reads the cluster's recipe (docs/RESULTS.md section 27).
-  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
-    EXPECT_EQ(role->config, "deploy/configs/train_10_cluster.yaml");
-  }
+  expect_every_role_reads(config, "deploy/configs/train_10_cluster.yaml");
   // The learner's update on the threads the machine gives it (service.update_threads 0: two on
   // two cores); the discriminator under SCHED_IDLE, on the CPU the free-running actors leave
   // (docs/RESULTS.md sections 26 and 37).
@@ -255,9 +260,7 @@ TEST(ShippedClusterConfigTest, ClockedOverlayChangesTheHandOverAndTheDiscriminat
   const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_clocked.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
-  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
-    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_clocked.yaml");
-  }
+  expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_clocked.yaml");
   EXPECT_EQ(plans[3].spec.log_path, "runs/experiments/cluster_10_clocked/logs/actor_2.log");
   EXPECT_TRUE(config.pin_learner);
   for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
@@ -270,9 +273,7 @@ TEST(ShippedClusterConfigTest, OneActorOverlayIsTheClockedClusterWithOneActorOfF
   const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_one_actor.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 3u);
-  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
-    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_one_actor.yaml");
-  }
+  expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_one_actor.yaml");
   EXPECT_EQ(flag_value(plans[2], "--arenas"), "4");
   for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
 }
@@ -292,9 +293,7 @@ TEST(ShippedClusterConfigTest, EarlierRecipeOverlayPointsEveryProcessAtIt) {
   std::filesystem::current_path(MACT_SOURCE_DIR);
   const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_actor_1e-4.yaml");
   ASSERT_EQ(plan_children(config).size(), 4u);
-  for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
-    EXPECT_EQ(role->config, "deploy/configs/experiments/train_10_cluster_actor_1e-4.yaml");
-  }
+  expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_actor_1e-4.yaml");
   EXPECT_EQ(config.output_dir, "runs/experiments/cluster_10_actor_1e-4");
 }
 
