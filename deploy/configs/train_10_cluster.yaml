@@ -7,7 +7,7 @@
 #   build/deploy/tools/mact_launch -c deploy/configs/cluster_10.yaml -s 1
 # Every step travels as its own chunk, and the actors run free behind a
 # staging mark of 64 chunks: they step with the newest policy the learner has
-# published (one every 50 updates, the service's default; ~1 version, ~45
+# published (one every 50 updates, the service's default; ~1 version, ~50
 # updates, old) and pause only when the learner has 64 chunks waiting. The
 # learner keeps within 20 updates of one per env step. Each actor takes its 2
 # arenas' share of warmup_env_steps (1,000 of 2,000), so the learner gets one
