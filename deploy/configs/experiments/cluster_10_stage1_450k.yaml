@@ -5,5 +5,5 @@
 base: deploy/configs/cluster_10.yaml
 output_dir: runs/experiments/cluster_10_stage1_450k
 learner: {config: deploy/configs/experiments/train_10_cluster_stage1_450k.yaml}
-discriminator: {config: deploy/configs/experiments/train_10_cluster_stage1_450k.yaml}
+discriminator: {config: deploy/configs/experiments/train_10_cluster_stage1_450k.yaml, idle_priority: false}   # as it ran then (cluster_10.yaml: true since RESULTS 38)
 actors: {config: deploy/configs/experiments/train_10_cluster_stage1_450k.yaml}

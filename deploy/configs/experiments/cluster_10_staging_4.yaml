@@ -6,5 +6,5 @@
 base: deploy/configs/cluster_10.yaml
 output_dir: runs/experiments/cluster_10_staging_4
 learner: {config: deploy/configs/experiments/train_10_staging_4.yaml}
-discriminator: {config: deploy/configs/experiments/train_10_staging_4.yaml}
+discriminator: {config: deploy/configs/experiments/train_10_staging_4.yaml, idle_priority: false}   # as it ran then (cluster_10.yaml: true since RESULTS 38)
 actors: {config: deploy/configs/experiments/train_10_staging_4.yaml}
