@@ -24,6 +24,19 @@ std::string flag_value(const ChildPlan& plan, const std::string& flag) {
   return it == argv.end() || it + 1 == argv.end() ? std::string("(none)") : *(it + 1);
 }
 
+// A shipped cluster config: its paths are relative to the repository root, where mact_launch runs.
+ClusterConfig load_shipped(const std::string& path) {
+  std::filesystem::current_path(MACT_SOURCE_DIR);
+  return load_cluster_config(path);
+}
+
+// No child runs under SCHED_IDLE but the discriminator, and it only when `discriminator_idle`.
+void expect_idle_roles(const std::vector<ChildPlan>& plans, bool discriminator_idle) {
+  for (const ChildPlan& p : plans) {
+    EXPECT_EQ(p.spec.idle_priority, discriminator_idle && p.spec.name == "discriminator") << p.spec.name;
+  }
+}
+
 // Every role (learner, discriminator, actors) of `config` reads `training_config`.
 void expect_every_role_reads(const ClusterConfig& config, const std::string& training_config) {
   for (const RoleConfig* role : {&config.learner, &config.discriminator, &config.actor}) {
@@ -236,9 +249,7 @@ TEST_F(ClusterConfigTest, NoActorsNeedNoActorConfig) {
 }
 
 TEST(ShippedClusterConfigTest, Cluster10Loads) {
-  // Its paths are relative to the repository root, where mact_launch runs.
-  std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/cluster_10.yaml");
+  const ClusterConfig config = load_shipped("deploy/configs/cluster_10.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(plans[0].spec.argv[0], "build/learner/mact_learner");
@@ -246,52 +257,48 @@ TEST(ShippedClusterConfigTest, Cluster10Loads) {
   // Every process reads the cluster's recipe (docs/RESULTS.md section 27).
   expect_every_role_reads(config, "deploy/configs/train_10_cluster.yaml");
   // The learner's update on the threads the machine gives it (service.update_threads 0: two on
-  // two cores); the discriminator under SCHED_IDLE, on the CPU the free-running actors leave
-  // (docs/RESULTS.md sections 26 and 37).
+  // two cores); the discriminator under SCHED_IDLE, so that it does not delay the update's helper
+  // (docs/RESULTS.md sections 26 and 38).
   EXPECT_TRUE(config.pin_learner);
   EXPECT_EQ(flag_value(plans[0], "--update-threads"), "(none)");
-  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
+  expect_idle_roles(plans, true);
 }
 
 // The cluster as shipped from section 32 to 38: actors clocked by the learner, the discriminator
 // at normal priority (under SCHED_IDLE it fell ~2,000 steps behind the clocked learner).
 TEST(ShippedClusterConfigTest, ClockedOverlayChangesTheHandOverAndTheDiscriminatorsPriority) {
-  std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_clocked.yaml");
+  const ClusterConfig config = load_shipped("deploy/configs/experiments/cluster_10_clocked.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
   expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_clocked.yaml");
   EXPECT_EQ(plans[3].spec.log_path, "runs/experiments/cluster_10_clocked/logs/actor_2.log");
   EXPECT_TRUE(config.pin_learner);
-  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+  expect_idle_roles(plans, false);
 }
 
 // One actor of 4 arenas on the clocked cluster (RESULTS 35, 36): its own recipe, the clocked
 // cluster's priorities.
 TEST(ShippedClusterConfigTest, OneActorOverlayIsTheClockedClusterWithOneActorOfFourArenas) {
-  std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_one_actor.yaml");
+  const ClusterConfig config = load_shipped("deploy/configs/experiments/cluster_10_one_actor.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 3u);
   expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_one_actor.yaml");
   EXPECT_EQ(flag_value(plans[2], "--arenas"), "4");
-  for (const ChildPlan& p : plans) EXPECT_FALSE(p.spec.idle_priority) << p.spec.name;
+  expect_idle_roles(plans, false);
 }
 
 TEST(ShippedClusterConfigTest, OneUpdateThreadOverlayChangesOnlyTheTiming) {
-  std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_one_update_thread.yaml");
+  const ClusterConfig config = load_shipped("deploy/configs/experiments/cluster_10_one_update_thread.yaml");
   const std::vector<ChildPlan> plans = plan_children(config);
   ASSERT_EQ(plans.size(), 4u);
   EXPECT_EQ(config.learner.config, "deploy/configs/train_10_cluster.yaml");
   EXPECT_EQ(flag_value(plans[0], "--update-threads"), "1");
-  for (const ChildPlan& p : plans) EXPECT_EQ(p.spec.idle_priority, p.spec.name == "discriminator") << p.spec.name;
+  expect_idle_roles(plans, true);
 }
 
 // The cluster's recipe of RESULTS sections 22-26, kept as an experiment.
 TEST(ShippedClusterConfigTest, EarlierRecipeOverlayPointsEveryProcessAtIt) {
-  std::filesystem::current_path(MACT_SOURCE_DIR);
-  const ClusterConfig config = load_cluster_config("deploy/configs/experiments/cluster_10_actor_1e-4.yaml");
+  const ClusterConfig config = load_shipped("deploy/configs/experiments/cluster_10_actor_1e-4.yaml");
   ASSERT_EQ(plan_children(config).size(), 4u);
   expect_every_role_reads(config, "deploy/configs/experiments/train_10_cluster_actor_1e-4.yaml");
   EXPECT_EQ(config.output_dir, "runs/experiments/cluster_10_actor_1e-4");
