@@ -84,10 +84,12 @@ void StepBudget::observe(std::uint64_t learner_updates) {
 
 bool StepBudget::due(std::int64_t steps_taken) const { return steps_taken >= 0 && behind(steps_taken) > 0; }
 
+std::int64_t StepBudget::steps_due() const {
+  return static_cast<std::int64_t>((updates_seen() + every_ - 1) / every_);
+}
+
 std::int64_t StepBudget::behind(std::int64_t steps_taken) const {
-  // Steps due: one per `every_` updates, the first at update 1.
-  const auto due_steps = static_cast<std::int64_t>((updates_seen() + every_ - 1) / every_);
-  return std::max<std::int64_t>(0, due_steps - std::max<std::int64_t>(0, steps_taken));
+  return std::max<std::int64_t>(0, steps_due() - std::max<std::int64_t>(0, steps_taken));
 }
 
 DiscriminatorService::DiscriminatorService(const DiscriminatorServiceConfig& config) : config_(config) {
@@ -162,6 +164,8 @@ void DiscriminatorService::run() {
       beta_msg.tolerance(core.tolerance());  // M, or rho * E_1 of the last step
       beta_msg.discriminator_step(static_cast<std::uint64_t>(core.steps()));
       beta_msg.stamp_ns(dds::now_ns());
+      // With beta fixed no step is ever due (the monitor shows no backlog).
+      beta_msg.steps_due(config_.adapt_beta ? static_cast<std::uint64_t>(budget.steps_due()) : 0);
       beta_writer.write(beta_msg);
       last_beta = now;
     }

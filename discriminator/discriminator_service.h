@@ -56,6 +56,8 @@ class StepBudget {
   bool due(std::int64_t steps_taken) const;
   /// Steps due but not taken after `steps_taken` steps (0 when up to date).
   std::int64_t behind(std::int64_t steps_taken) const;
+  /// Steps the updates seen call for: one per `every` updates, the first at update 1.
+  std::int64_t steps_due() const;
   /// Learner updates since the first count observed (0 before any).
   std::uint64_t updates_seen() const { return started_ ? newest_ - first_ : 0; }
 

@@ -9,6 +9,7 @@
 #include "common/dds/participant.h"
 #include "common/dds/topics.h"
 #include "common/util/config_error.h"
+#include "idl/betaPubSubTypes.h"
 #include "idl/episodePubSubTypes.h"
 #include "idl/statsPubSubTypes.h"
 
@@ -17,6 +18,11 @@ namespace mact::launch {
 void MonitorState::on_learner(const LearnerView& view, Clock::time_point now) {
   learner_ = view;
   learner_seen_ = now;
+}
+
+void MonitorState::on_discriminator(const DiscriminatorView& view, Clock::time_point now) {
+  discriminator_ = view;
+  discriminator_seen_ = now;
 }
 
 void MonitorState::on_actor(const ActorView& view, Clock::time_point now) {
@@ -65,6 +71,12 @@ std::string MonitorState::progress_line(Clock::time_point now) const {
   line += success ? fmt::format("  success {:.0f}% (last {})", 100.0 * *success, std::min<std::size_t>(50, episodes_.size()))
                   : std::string("  success -");
   if (learner_) line += fmt::format("  beta {:.3f}  lag {:.1f}", learner_->beta, learner_->policy_lag);
+  if (discriminator_ && discriminator_->steps_due > 0) {
+    // Under SCHED_IDLE it takes what CPU time is left (RESULTS 38: 25-39%).
+    line += fmt::format("  discriminator {:.0f}% of its steps",
+                        100.0 * static_cast<double>(discriminator_->steps) /
+                            static_cast<double>(discriminator_->steps_due));
+  }
   line += fmt::format("  actors {}/{}", alive, actors_.size());
   return line;
 }
@@ -88,6 +100,20 @@ std::string MonitorState::table(Clock::time_point now) const {
       l.beta_age_seconds < 0 ? std::string("default, no discriminator seen")
                              : fmt::format("{:.0f} s old", l.beta_age_seconds),
       l.buffer_transitions, l.policy_lag, l.chunks_received, l.dropped, l.gaps);
+  if (!discriminator_) {
+    out += "discriminator: no mact/beta yet\n";
+  } else {
+    const DiscriminatorView& d = *discriminator_;
+    const std::string steps =
+        d.steps_due == 0
+            ? fmt::format("{} steps (beta fixed or none due yet)", d.steps)
+            : fmt::format("{} of {} steps due ({:.0f}%, {} behind)", d.steps, d.steps_due,
+                          100.0 * static_cast<double>(d.steps) / static_cast<double>(d.steps_due),
+                          d.steps >= d.steps_due ? 0 : d.steps_due - d.steps);
+    out += fmt::format("discriminator{}: beta {:.3f}  energy {:.2e}  M {:.2e}  {}\n",
+                       now - discriminator_seen_ <= silent_after_ ? "" : " (SILENT)", d.beta, d.energy,
+                       d.tolerance, steps);
+  }
   const std::optional<double> success = recent_success();
   out += fmt::format("episodes {}  success {} (last 50)\n", episodes_.size(),
                      success ? fmt::format("{:.0f}%", 100.0 * *success) : std::string("-"));
@@ -124,11 +150,13 @@ struct Monitor::Impl {
                 common::dds::kStatsQos.reader),
         actors(participant, common::dds::topic_name(prefix, common::dds::kActorStatsTopic),
                common::dds::kStatsQos.reader),
+        beta(participant, common::dds::topic_name(prefix, common::dds::kBetaTopic), common::dds::kBetaQos.reader),
         episodes(participant, common::dds::topic_name(prefix, common::dds::kEpisodesTopic),
                  common::dds::kEpisodesQos.reader) {}
   common::dds::Participant participant;
   common::dds::Reader<mact::msg::LearnerStatsPubSubType> learner;
   common::dds::Reader<mact::msg::ActorStatsPubSubType> actors;
+  common::dds::Reader<mact::msg::BetaPubSubType> beta;
   common::dds::Reader<mact::msg::EpisodePubSubType> episodes;
   MonitorState state;
 };
@@ -175,6 +203,12 @@ void Monitor::poll() {
     v.policies_refused = a.policies_refused();
     v.throttled_seconds = a.throttled_seconds();
     impl_->state.on_actor(v, now);
+  }
+  mact::msg::Beta b;
+  while (impl_->beta.take(b)) {
+    impl_->state.on_discriminator(DiscriminatorView{b.version(), b.mixup_beta(), b.measured_energy(), b.tolerance(),
+                                                    b.discriminator_step(), b.steps_due()},
+                                  now);
   }
   mact::msg::Episode e;
   while (impl_->episodes.take(e)) {

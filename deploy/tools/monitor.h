@@ -1,8 +1,8 @@
 #pragma once
 /// What a training cluster looks like from the DDS domain: the newest
-/// mact/learner_stats, each actor's newest mact/actor_stats (alive or silent)
-/// and the training episodes from mact/episodes (a success-rate curve over
-/// env steps). MonitorState is plain C++ (tested without DDS); Monitor reads
+/// mact/learner_stats, each actor's newest mact/actor_stats (alive or silent),
+/// the discriminator's newest mact/beta (its steps against those due) and the
+/// training episodes from mact/episodes (a success-rate curve over env steps). MonitorState is plain C++ (tested without DDS); Monitor reads
 /// the topics into it. Used by mact_monitor and by mact_launch's progress line.
 
 #include <chrono>
@@ -47,6 +47,16 @@ struct ActorView {
   float throttled_seconds = 0;
 };
 
+/// The fields of mact/beta the monitor shows (the discriminator's side).
+struct DiscriminatorView {
+  std::uint64_t version = 0;
+  double beta = 0;
+  double energy = 0;
+  double tolerance = 0;
+  std::uint64_t steps = 0;      ///< discriminator steps taken
+  std::uint64_t steps_due = 0;  ///< steps the learner's updates call for (0: beta fixed)
+};
+
 struct EpisodeView {
   std::uint32_t actor_id = 0;
   std::uint64_t env_steps = 0;  ///< the actor's env steps when it ended
@@ -64,6 +74,7 @@ class MonitorState {
 
   void on_learner(const LearnerView& view, Clock::time_point now);
   void on_actor(const ActorView& view, Clock::time_point now);
+  void on_discriminator(const DiscriminatorView& view, Clock::time_point now);
   void on_episode(const EpisodeView& view);
 
   /// Sum of the newest env steps of every actor (all incarnations' last values).
@@ -73,9 +84,11 @@ class MonitorState {
   std::optional<double> recent_success(std::size_t window = 50) const;
   bool actor_alive(std::uint32_t actor_id, Clock::time_point now) const;
 
-  /// "env steps 120,400 (1,830/s)  updates 98,211 (512/s)  success 62% (last 50)  beta 0.84  lag 3.2  actors 2/2"
+  /// "env steps 120400 (1830/s)  updates 98211 (512/s)  success 62% (last 50)  beta 0.840  lag 3.2
+  ///  discriminator 31% of its steps  actors 2/2" (the discriminator part once mact/beta was heard,
+  /// with steps due)
   std::string progress_line(Clock::time_point now) const;
-  /// The multi-line table: one row per actor, then the learner.
+  /// The multi-line table: one row per actor, then the learner, then the discriminator.
   std::string table(Clock::time_point now) const;
   /// Writes "env_steps,success_rate,mean_return,episodes" rows, one per
   /// `bucket` training episodes in order of arrival (for the PNG); with fewer
@@ -93,12 +106,14 @@ class MonitorState {
   std::chrono::milliseconds silent_after_;
   std::optional<LearnerView> learner_;
   Clock::time_point learner_seen_{};
+  std::optional<DiscriminatorView> discriminator_;
+  Clock::time_point discriminator_seen_{};
   std::map<std::uint32_t, ActorEntry> actors_;
   std::map<std::uint64_t, std::uint64_t> steps_by_incarnation_;  // (actor << 32 | incarnation) -> env steps
   std::vector<EpisodeView> episodes_;
 };
 
-/// Reads mact/learner_stats, mact/actor_stats and mact/episodes of a domain
+/// Reads mact/learner_stats, mact/actor_stats, mact/beta and mact/episodes of a domain
 /// into a MonitorState. Call load_profiles() first. The DDS part lives in
 /// monitor.cpp only.
 class Monitor {

@@ -19,9 +19,10 @@ void on_signal(int) { g_stop.store(true); }
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"mact_monitor: reads mact/learner_stats, mact/actor_stats and mact/episodes and prints a live\n"
-               "table (per actor: alive or silent, env steps/s, policy version, lag; the learner: updates/s,\n"
-               "losses, beta, buffer, drops). With --png, writes the training success curve when it stops."};
+  CLI::App app{"mact_monitor: reads mact/learner_stats, mact/actor_stats, mact/beta and mact/episodes and prints a\n"
+               "live table (per actor: alive or silent, env steps/s, policy version, lag; the learner: updates/s,\n"
+               "losses, beta, buffer, drops; the discriminator: beta, energy, M, its steps against those due).\n"
+               "With --png, writes the training success curve when it stops."};
   std::uint32_t domain = 0;
   std::string prefix = "mact/";
   double period = 2.0;

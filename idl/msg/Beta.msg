@@ -11,3 +11,5 @@ float64 measured_energy         # E[energy] of mixed samples at this beta
 float64 tolerance               # M
 uint64 discriminator_step       # discriminator updates done
 int64 stamp_ns                  # system clock, ns since the Unix epoch
+uint64 steps_due                # steps the learner's updates call for so far (one per discriminator_every
+                                # updates); steps_due - discriminator_step: how far behind it is

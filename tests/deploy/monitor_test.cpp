@@ -88,5 +88,28 @@ TEST(MonitorStateTest, LearnerLineShowsBetaAgeAndWaiting) {
   EXPECT_NE(state.progress_line(t0).find("updates 1234 (500/s)"), std::string::npos) << state.progress_line(t0);
 }
 
+TEST(MonitorStateTest, DiscriminatorLineShowsItsShareOfTheStepsDue) {
+  MonitorState state(std::chrono::milliseconds(3000));
+  LearnerView l;
+  l.updates = 4000;
+  const Clock::time_point t0 = Clock::now();
+  state.on_learner(l, t0);
+  EXPECT_NE(state.table(t0).find("discriminator: no mact/beta yet"), std::string::npos) << state.table(t0);
+  EXPECT_EQ(state.progress_line(t0).find("discriminator"), std::string::npos) << state.progress_line(t0);
+  // 310 of 1000 steps due: under SCHED_IDLE it took what CPU time was left.
+  state.on_discriminator(DiscriminatorView{12, 0.42, 3.1e-5, 2.0e-5, 310, 1000}, t0);
+  const std::string table = state.table(t0);
+  EXPECT_NE(table.find("discriminator: beta 0.420  energy 3.10e-05  M 2.00e-05  310 of 1000 steps due (31%, 690 behind)"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(state.progress_line(t0).find("discriminator 31% of its steps"), std::string::npos)
+      << state.progress_line(t0);
+  EXPECT_NE(state.table(t0 + seconds(4)).find("discriminator (SILENT)"), std::string::npos);
+  // Beta fixed (plain SAC, adapt_beta off): no steps due, no share.
+  state.on_discriminator(DiscriminatorView{13, 1.0, 0.0, 2.0e-5, 0, 0}, t0);
+  EXPECT_NE(state.table(t0).find("0 steps (beta fixed or none due yet)"), std::string::npos) << state.table(t0);
+  EXPECT_EQ(state.progress_line(t0).find("discriminator"), std::string::npos) << state.progress_line(t0);
+}
+
 }  // namespace
 }  // namespace mact::launch

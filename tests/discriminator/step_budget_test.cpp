@@ -27,6 +27,12 @@ TEST(StepBudgetTest, OneStepPerEveryUpdatesFromAFreshLearner) {
   EXPECT_EQ(take_due_steps(budget, 1), 100);
   budget.observe(401);
   EXPECT_EQ(take_due_steps(budget, 100), 101);
+  // What mact/beta reports: the steps due, and the backlog the monitor shows.
+  EXPECT_EQ(budget.steps_due(), 101);
+  budget.observe(800);
+  EXPECT_EQ(budget.steps_due(), 200);
+  EXPECT_EQ(budget.behind(101), 99);
+  EXPECT_EQ(budget.behind(250), 0);
 }
 
 TEST(StepBudgetTest, ASecondStageCountsOnlyItsOwnUpdates) {

@@ -7,7 +7,7 @@ target_link_libraries(service_test PRIVATE mact::dds mact::dds_messages mact::si
   GTest::gtest GTest::gtest_main mact_warnings)
 target_include_directories(service_test PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(service_test PRIVATE MACT_BINARY_DIR="${PROJECT_BINARY_DIR}")
-add_dependencies(service_test mact_actor_process mact_learner_process mact_discriminator_process cyclone_count)
+add_dependencies(service_test mact_actor_process mact_learner_process mact_discriminator_process mact_monitor_tool cyclone_count)
 add_test(NAME service_test
   COMMAND sh ${PROJECT_SOURCE_DIR}/tests/common/dds/run_isolated.sh $<TARGET_FILE:service_test>)
 set_tests_properties(service_test PROPERTIES LABELS integration TIMEOUT 400 SKIP_RETURN_CODE 77

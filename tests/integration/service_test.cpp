@@ -183,7 +183,7 @@ const char* kActorStopped = R"(stopped after (\d+) env steps, (\d+) chunks \((\d
 // Must-show (1) and (5): two actors, a learner and a discriminator for a fixed
 // amount of data: every chunk published is received, the policy versions only
 // increase, beta reaches the learner, and an actor started late gets the
-// newest policy at once.
+// newest policy at once; mact_monitor on the domain shows the discriminator.
 TEST_F(ServiceTest, TwoActorsLearnerAndDiscriminatorLoseNothing) {
   constexpr std::uint32_t kDomain = 61;
   Observer observer(kDomain);
@@ -198,6 +198,15 @@ TEST_F(ServiceTest, TwoActorsLearnerAndDiscriminatorLoseNothing) {
   const auto first = wait_for_log("actor_2", R"(first policy, version (\d+))", seconds(30));
   ASSERT_TRUE(first);
   EXPECT_GE(number(*first, 1), version_before_late_actor) << "a late joiner gets the newest policy";
+  // The monitor on the same domain shows the discriminator's side from mact/beta:
+  // its steps against the steps the learner's updates call for.
+  start("monitor", {kBin + "/deploy/tools/mact_monitor", "--domain", std::to_string(kDomain), "--period", "0.5",
+                    "--seconds", "2"});
+  ASSERT_TRUE(child("monitor").wait_for_exit(seconds(20))) << log("monitor");
+  EXPECT_EQ(process::exit_code(*child("monitor").exit_status()), 0) << log("monitor");
+  const auto due = wait_for_log("monitor", R"(discriminator: beta [0-9.]+ .* (\d+) of (\d+) steps due)", seconds(1));
+  ASSERT_TRUE(due);
+  EXPECT_GT(number(*due, 2), 0u) << "the learner's updates call for discriminator steps";
 
   ASSERT_TRUE(observer.poll_until([&] { return !child("learner").running(); }, seconds(120)))
       << log("learner");

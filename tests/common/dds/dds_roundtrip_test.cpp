@@ -244,6 +244,7 @@ TEST_F(DdsRoundtrip, BetaReachesALateJoiner) {
   sent.tolerance(0.1);
   sent.discriminator_step(5000);
   sent.stamp_ns(-17);
+  sent.steps_due(6250);
   const auto got = roundtrip<mact::msg::BetaPubSubType>("beta", kBetaQos, sent, true);
   EXPECT_EQ(got.version(), 11u);
   EXPECT_EQ(got.mixup_beta(), 0.375);
@@ -251,6 +252,7 @@ TEST_F(DdsRoundtrip, BetaReachesALateJoiner) {
   EXPECT_EQ(got.tolerance(), 0.1);
   EXPECT_EQ(got.discriminator_step(), 5000u);
   EXPECT_EQ(got.stamp_ns(), -17);
+  EXPECT_EQ(got.steps_due(), 6250u);
 }
 
 TEST_F(DdsRoundtrip, Episode) {
