@@ -17,7 +17,8 @@ domain: 0
 # time the others leave, 25-39% of its budgeted steps on 2 cores (one per 4
 # learner updates; one process takes all of them), and beta follows the
 # energy more slowly. 506-555 s a run, 1.55x one process's wall-clock on the
-# mean, five of five inside (RESULTS 38; docs/BENCHMARKS.md, "Learner
+# mean, five of five inside in RESULTS 38, seven of eleven on seeds 41-51 where
+# one process was inside on nine (RESULTS 39; docs/BENCHMARKS.md, "Learner
 # updates/s"). At normal priority it takes all of its steps, in 569-592 s,
 # and the two runs of that missed (experiments/cluster_10_discriminator_normal.yaml,
 # RESULTS 38). Clocked as one process steps, with the discriminator at

@@ -13,7 +13,7 @@
 #   policy_every = env_steps_per_policy x actors x updates_per_env_step
 # (env_steps_per_policy = the arenas of one actor). Measured: 15 of 22 runs
 # inside issue 12's target, 639 s a run with section 37's binaries (1.29x one
-# process); free-running (the default) 31 of 43, 1.55x (RESULTS 38). Run:
+# process); free-running (the default) 33 of 49, 1.55x (RESULTS 38, 39). Run:
 #   unshare -n sh -c 'ip link set lo up && exec build/deploy/tools/mact_launch \
 #     -c deploy/configs/experiments/cluster_10_clocked.yaml -s 1 -o runs/cluster_clocked_s1'
 base: deploy/configs/train_10_cluster.yaml
