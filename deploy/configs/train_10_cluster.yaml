@@ -12,7 +12,7 @@
 # learner keeps within 20 updates of one per env step. Each actor takes its 2
 # arenas' share of warmup_env_steps (1,000 of 2,000), so the learner gets one
 # process's random warm-up. Measured: 33 of 49 runs inside issue 12's target
-# (sections 27-31, 37-39; one process 30 of 33 seeds), 506-555 s a run with the
+# (sections 27-31, 37-39; one process 30 of 33 runs), 506-555 s a run with the
 # binaries of sections 38-39 (1.55x one process's 824 s on the mean). Clocked as one process steps (a policy per step
 # of both actors, sections 32-36: 15 of 22 runs inside, 1.29x; docs/CLUSTER.md,
 # "Clocked as one process"): experiments/train_10_cluster_clocked.yaml.

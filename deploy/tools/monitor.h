@@ -2,8 +2,9 @@
 /// What a training cluster looks like from the DDS domain: the newest
 /// mact/learner_stats, each actor's newest mact/actor_stats (alive or silent),
 /// the discriminator's newest mact/beta (its steps against those due) and the
-/// training episodes from mact/episodes (a success-rate curve over env steps). MonitorState is plain C++ (tested without DDS); Monitor reads
-/// the topics into it. Used by mact_monitor and by mact_launch's progress line.
+/// training episodes from mact/episodes (a success-rate curve over env
+/// steps). MonitorState is plain C++ (tested without DDS); Monitor reads the
+/// topics into it. Used by mact_monitor and by mact_launch's progress line.
 
 #include <chrono>
 #include <cstdint>
