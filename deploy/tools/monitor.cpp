@@ -90,16 +90,19 @@ std::string MonitorState::table(Clock::time_point now) const {
                        now - entry.seen <= silent_after_ ? "alive" : "SILENT", a.env_steps, a.env_steps_per_second,
                        a.policy_version, a.policy_lag, a.episodes, a.policies_refused, a.throttled_seconds);
   }
-  if (!learner_) return out + "learner: no stats yet\n";
-  const LearnerView& l = *learner_;
-  out += fmt::format(
-      "learner{}: policy {}  updates {} ({:.0f}/s, {:.3f} per transition{})  critic {:.3f}  actor {:.3f}  alpha {:.4f}\n"
-      "         beta {:.3f} ({})  buffer {}  lag {:.1f}  chunks {}  dropped {}  gaps {}\n",
-      now - learner_seen_ <= silent_after_ ? "" : " (SILENT)", l.policy_version, l.updates, l.updates_per_second,
-      l.updates_per_transition, l.inserts_waiting ? ", actors wait" : "", l.critic_loss, l.actor_loss, l.alpha, l.beta,
-      l.beta_age_seconds < 0 ? std::string("default, no discriminator seen")
-                             : fmt::format("{:.0f} s old", l.beta_age_seconds),
-      l.buffer_transitions, l.policy_lag, l.chunks_received, l.dropped, l.gaps);
+  if (!learner_) {
+    out += "learner: no stats yet\n";
+  } else {
+    const LearnerView& l = *learner_;
+    out += fmt::format(
+        "learner{}: policy {}  updates {} ({:.0f}/s, {:.3f} per transition{})  critic {:.3f}  actor {:.3f}  alpha {:.4f}\n"
+        "         beta {:.3f} ({})  buffer {}  lag {:.1f}  chunks {}  dropped {}  gaps {}\n",
+        now - learner_seen_ <= silent_after_ ? "" : " (SILENT)", l.policy_version, l.updates, l.updates_per_second,
+        l.updates_per_transition, l.inserts_waiting ? ", actors wait" : "", l.critic_loss, l.actor_loss, l.alpha, l.beta,
+        l.beta_age_seconds < 0 ? std::string("default, no discriminator seen")
+                               : fmt::format("{:.0f} s old", l.beta_age_seconds),
+        l.buffer_transitions, l.policy_lag, l.chunks_received, l.dropped, l.gaps);
+  }
   if (!discriminator_) {
     out += "discriminator: no mact/beta yet\n";
   } else {
