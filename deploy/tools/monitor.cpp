@@ -73,9 +73,7 @@ std::string MonitorState::progress_line(Clock::time_point now) const {
   if (learner_) line += fmt::format("  beta {:.3f}  lag {:.1f}", learner_->beta, learner_->policy_lag);
   if (discriminator_ && discriminator_->steps_due > 0) {
     // Under SCHED_IDLE it takes what CPU time is left (RESULTS 38: 25-39%).
-    line += fmt::format("  discriminator {:.0f}% of its steps",
-                        100.0 * static_cast<double>(discriminator_->steps) /
-                            static_cast<double>(discriminator_->steps_due));
+    line += fmt::format("  discriminator {:.0f}% of its steps", discriminator_->percent_of_due());
   }
   line += fmt::format("  actors {}/{}", alive, actors_.size());
   return line;
@@ -110,8 +108,7 @@ std::string MonitorState::table(Clock::time_point now) const {
     const std::string steps =
         d.steps_due == 0
             ? fmt::format("{} steps (beta fixed or none due yet)", d.steps)
-            : fmt::format("{} of {} steps due ({:.0f}%, {} behind)", d.steps, d.steps_due,
-                          100.0 * static_cast<double>(d.steps) / static_cast<double>(d.steps_due),
+            : fmt::format("{} of {} steps due ({:.0f}%, {} behind)", d.steps, d.steps_due, d.percent_of_due(),
                           d.steps >= d.steps_due ? 0 : d.steps_due - d.steps);
     out += fmt::format("discriminator{}: beta {:.3f}  energy {:.2e}  M {:.2e}  {}\n",
                        now - discriminator_seen_ <= silent_after_ ? "" : " (SILENT)", d.beta, d.energy,

@@ -56,6 +56,9 @@ struct DiscriminatorView {
   double tolerance = 0;
   std::uint64_t steps = 0;      ///< discriminator steps taken
   std::uint64_t steps_due = 0;  ///< steps the learner's updates call for (0: beta fixed)
+
+  /// Percent of the steps due that were taken (call only with steps_due > 0).
+  double percent_of_due() const { return 100.0 * static_cast<double>(steps) / static_cast<double>(steps_due); }
 };
 
 struct EpisodeView {

@@ -198,17 +198,6 @@ TEST_F(ServiceTest, TwoActorsLearnerAndDiscriminatorLoseNothing) {
   const auto first = wait_for_log("actor_2", R"(first policy, version (\d+))", seconds(30));
   ASSERT_TRUE(first);
   EXPECT_GE(number(*first, 1), version_before_late_actor) << "a late joiner gets the newest policy";
-  // The monitor on the same domain shows the discriminator's side, read from
-  // mact/beta. (How many steps are due depends on how many mact/learner_stats
-  // the discriminator heard of this short learner: steps_due is checked by
-  // dds_roundtrip_test on the wire, discriminator_step_budget_test and
-  // monitor_test.)
-  start("monitor", {kBin + "/deploy/tools/mact_monitor", "--domain", std::to_string(kDomain), "--period", "0.5",
-                    "--seconds", "4"});
-  ASSERT_TRUE(child("monitor").wait_for_exit(seconds(20))) << log("monitor");
-  EXPECT_EQ(process::exit_code(*child("monitor").exit_status()), 0) << log("monitor");
-  EXPECT_TRUE(wait_for_log("monitor", R"(discriminator: beta [0-9.]+  energy \S+  M \S+  \d+ (of \d+ )?steps)",
-                           seconds(1)));
 
   ASSERT_TRUE(observer.poll_until([&] { return !child("learner").running(); }, seconds(120)))
       << log("learner");
@@ -231,6 +220,18 @@ TEST_F(ServiceTest, TwoActorsLearnerAndDiscriminatorLoseNothing) {
   EXPECT_GE(number(*done, 11), 1u) << "beta updates reach the learner";
   EXPECT_GE(observer.versions().size(), 5u);
   EXPECT_TRUE(strictly_increasing(observer.versions()));
+  // Last (not to hold up the observer's count of versions above): the monitor
+  // on the same domain shows the discriminator's side, read from mact/beta
+  // (transient-local; the discriminator still runs). How many steps are due
+  // depends on how many mact/learner_stats the discriminator heard of this
+  // short learner: steps_due is checked by dds_roundtrip_test on the wire,
+  // discriminator_step_budget_test and monitor_test.
+  start("monitor", {kBin + "/deploy/tools/mact_monitor", "--domain", std::to_string(kDomain), "--period", "0.5",
+                    "--seconds", "4"});
+  ASSERT_TRUE(child("monitor").wait_for_exit(seconds(20))) << log("monitor");
+  EXPECT_EQ(process::exit_code(*child("monitor").exit_status()), 0) << log("monitor");
+  EXPECT_TRUE(wait_for_log("monitor", R"(discriminator: beta [0-9.]+  energy \S+  M \S+  \d+ (of \d+ )?steps)",
+                           seconds(1)));
 }
 
 mact::msg::TransitionChunk wire_chunk(std::uint32_t obs_dim, std::uint64_t episode, std::uint32_t first_step,

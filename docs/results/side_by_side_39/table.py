@@ -1,27 +1,22 @@
 #!/usr/bin/env python3
 """table.py [DIR]: RESULTS 39's side-by-side table from the runs collected in DIR (this folder):
 per seed, the README's cluster (readme_sSEED, here or, for seeds 41-45, RESULTS 38's in ../free38/)
-and one process (one_sSEED): the first stage's
-validation at 300k, its danger over the last 8 evaluations, and policy.bin on 50 evaluation
-episodes (bold: inside >= 95% success, <= 1% danger-state rate)."""
-import csv, glob, os, re, sys
+and one process (one_sSEED): the first stage's validation at 300k, its danger over the last 8
+validations (RESULTS 37's measure), and policy.bin on 50 evaluation episodes (bold: inside >= 95%
+success, <= 1% danger-state rate)."""
+import glob, os, re, sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+from eval_rows import first_stage, fmt, inside, row_of  # noqa: E402
 
 here = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
 
 def run(path):
     if not os.path.isdir(path):
         return None
-    sel = list(csv.DictReader(open(os.path.join(path, '0_stage1', 'selection.csv'))))
-    last = sel[-1]
-    curve = [r for r in csv.DictReader(open(os.path.join(path, 'curve.csv'))) if r['stage'] == 'stage1']
-    d8 = sum(float(r['danger_rate']) for r in curve[-8:]) / len(curve[-8:])
-    row = next(l for l in open(os.path.join(path, 'eval50', 'results.md')) if '| mact |' in l)
-    cells = [c.strip() for c in row.split('|')]
-    success, danger = float(cells[5]), float(cells[6])
-    inside = success >= 0.95 and danger <= 0.01
-    text = '%.0f%% / %.2f%%' % (100 * success, 100 * danger)
-    return dict(start='%.0f%% / %.2f%%' % (100 * float(last['success_rate']), 100 * float(last['danger_rate'])),
-                d8='%.1f%%' % (100 * d8), result='**%s**' % text if inside else text, inside=inside)
+    success, danger, d8 = first_stage(path)
+    result = row_of(os.path.join(path, 'eval50', 'results.md'))
+    return dict(start='%.0f%% / %.2f%%; %.1f%%' % (100 * success, 100 * danger, 100 * d8), result=result)
 
 seeds = sorted({int(re.search(r'_s(\d+)$', p).group(1)) for p in glob.glob(os.path.join(here, '*_s*'))
                 if os.path.isdir(p)})
@@ -37,9 +32,9 @@ for s in seeds:
         if r is None:
             cells += ['-', '-']
             continue
-        n[key][0] += r['inside']
+        n[key][0] += inside(r['result'])
         n[key][1] += 1
-        cells += ['%s; %s' % (r['start'], r['d8']), r['result']]
+        cells += [r['start'], fmt(r['result'])]
     print('| %d | %s |' % (s, ' | '.join(cells)))
 print()
 print('inside: the cluster %d of %d, one process %d of %d' % (n['c'][0], n['c'][1], n['o'][0], n['o'][1]))

@@ -4,25 +4,10 @@ SEED"): the first stage's last validation (success / danger) and its mean danger
 evaluations, the cluster's own second stage (SRC/eval50) and one process's from the same start
 (OUTROOT/TAG/eval50; pairs.sh), on 50 evaluation episodes. Inside = >= 95% success and <= 1%
 danger-state rate (issue 12's target)."""
-import csv, os, sys
+import os, sys
 
-def row_of(results_md):
-    if not os.path.exists(results_md):
-        return None
-    for line in open(results_md):
-        if '| mact |' in line:
-            cells = [c.strip() for c in line.split('|')]
-            return float(cells[5]), float(cells[6])
-    return None
-
-def inside(r):
-    return r is not None and r[0] >= 0.95 and r[1] <= 0.01
-
-def fmt(r):
-    if r is None:
-        return '-'
-    s = f'{r[0] * 100:.0f}% / {r[1] * 100:.2f}%'
-    return f'**{s}**' if inside(r) else s
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+from eval_rows import first_stage, fmt, inside, row_of  # noqa: E402
 
 lst = sys.argv[1]
 out = sys.argv[2] if len(sys.argv) > 2 else '/work/runs/s26/pairs'
@@ -31,12 +16,10 @@ for line in open(lst):
     if not line.strip():
         continue
     tag, src, seed = line.split()
-    sel = list(csv.DictReader(open(os.path.join(src, '0_stage1', 'selection.csv'))))
-    last = sel[-1]
-    danger8 = sum(float(r['danger_rate']) for r in sel[-8:]) / len(sel[-8:])
+    success, danger, danger8 = first_stage(src)
     cluster = row_of(os.path.join(src, 'eval50', 'results.md'))
     one = row_of(os.path.join(out, tag, 'eval50', 'results.md'))
-    rows.append((tag, seed, float(last['success_rate']), float(last['danger_rate']), danger8, cluster, one))
+    rows.append((tag, seed, success, danger, danger8, cluster, one))
 
 print('| start (run) | seed | first stage at 300k, validation | danger, last 8 evaluations | the cluster\'s second stage | one process\'s second stage |')
 print('|---|---|---|---|---|---|')
